@@ -110,6 +110,8 @@ static double crossing_time(const plenum_model *m, size_t j, const plenum_state 
 			hi = t;
 			ghi = g;
 		}
+		if (g == 0.0)
+			break;
 		double next = d != 0.0 ? t - g / d : 0.5 * (lo + hi);
 		if (!(next > lo && next < hi))
 			next = 0.5 * (lo + hi);
