@@ -160,31 +160,35 @@ __attribute__((target("avx2"), always_inline)) static inline void vstep(vgroup *
 	__m256d ING = _mm256_and_pd(
 		_mm256_and_pd(_mm256_cmp_pd(FX, c->zero, _CMP_GE_OQ), _mm256_cmp_pd(FY, c->zero, _CMP_GE_OQ)),
 		_mm256_and_pd(_mm256_cmp_pd(FX, c->nx, _CMP_LT_OQ), _mm256_cmp_pd(FY, c->ny, _CMP_LT_OQ)));
-	int ingrid = _mm256_movemask_pd(ING);
 	/* On the grid the truncations are the index's (in range of an int, as
-	 * gnx * gny is); a lane off it takes cell 0 with no candidates. */
+	 * gnx * gny is); a lane off it takes cell 0, a corner cell that no cone
+	 * reaches (the grid's margin is wider than a cone radius). */
 	__m128i CELL = _mm_add_epi32(_mm_mullo_epi32(_mm256_cvttpd_epi32(FY), c->gnx),
 	                             _mm256_cvttpd_epi32(FX));
 	CELL = _mm_and_si128(CELL, _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
 	                               _mm256_castpd_si256(ING), c->pick)));
-	uint32_t cell[LANES];
-	_mm_storeu_si128((__m128i *)cell, CELL);
-	const double *list[LANES]; /* the cell's records, 4 doubles each */
-	uint32_t cnt[LANES], maxc = 0;
-	for (int l = 0; l < LANES; l++) {
-		uint32_t k0 = m->cstart[cell[l]], k1 = m->cstart[cell[l] + 1];
-		list[l] = m->crec[k0];
-		cnt[l] = (k1 - k0) & (0u - (uint32_t)(ingrid >> l & 1));
-		maxc = cnt[l] > maxc ? cnt[l] : maxc;
-	}
-	__m256i CNT = _mm256_set_epi64x(cnt[3], cnt[2], cnt[1], cnt[0]);
+	/* Each lane's list, unrolled and kept in registers: counts stored to
+	 * memory and loaded back as one vector would wait for the stores. */
+	uint32_t e0 = (uint32_t)_mm_cvtsi128_si32(CELL), e1 = (uint32_t)_mm_extract_epi32(CELL, 1);
+	uint32_t e2 = (uint32_t)_mm_extract_epi32(CELL, 2), e3 = (uint32_t)_mm_extract_epi32(CELL, 3);
+	uint32_t k0 = m->cstart[e0], k1 = m->cstart[e1], k2 = m->cstart[e2], k3 = m->cstart[e3];
+	uint32_t n0 = m->cstart[e0 + 1] - k0, n1 = m->cstart[e1 + 1] - k1;
+	uint32_t n2 = m->cstart[e2 + 1] - k2, n3 = m->cstart[e3 + 1] - k3;
+	const double *l0 = m->crec[k0], *l1 = m->crec[k1], *l2 = m->crec[k2], *l3 = m->crec[k3];
+	uint32_t m01 = n0 > n1 ? n0 : n1, m23 = n2 > n3 ? n2 : n3;
+	uint32_t maxc = m01 > m23 ? m01 : m23;
+	__m128i C32 = _mm_cvtsi32_si128((int)n0);
+	C32 = _mm_insert_epi32(C32, (int)n1, 1);
+	C32 = _mm_insert_epi32(C32, (int)n2, 2);
+	C32 = _mm_insert_epi32(C32, (int)n3, 3);
+	__m256i CNT = _mm256_cvtepu32_epi64(C32);
 	__m256d SX = c->zero, SY = c->zero, MD2 = c->rc2;
 	__m256i SIG1 = c->izero;
 	for (uint32_t i = 0; i < maxc; i++) {
-		const double *r0 = list[0] + 4 * (size_t)i;
-		const double *r1 = list[1] + 4 * (size_t)i;
-		const double *r2 = list[2] + 4 * (size_t)i;
-		const double *r3 = list[3] + 4 * (size_t)i;
+		const double *r0 = l0 + 4 * (size_t)i;
+		const double *r1 = l1 + 4 * (size_t)i;
+		const double *r2 = l2 + 4 * (size_t)i;
+		const double *r3 = l3 + 4 * (size_t)i;
 		/* Four records (hx, hy, ha, key) transposed into four vectors. */
 		__m256d q0 = _mm256_load_pd(r0), q1 = _mm256_load_pd(r1);
 		__m256d q2 = _mm256_load_pd(r2), q3 = _mm256_load_pd(r3);
