@@ -39,6 +39,7 @@ struct plenum_model {
 	 * no cone. */
 	double gx0, gy0; /* m, lower-left corner */
 	double ginv;     /* 1/m, cells per metre */
+	double gcell;    /* m, a cell's side; a list covers points this near its cell */
 	int gnx, gny;
 	uint32_t *cstart; /* gnx*gny + 1 offsets into clist */
 	uint32_t *clist;

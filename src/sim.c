@@ -45,13 +45,21 @@ static size_t merge_lists(const uint32_t *a, uint32_t na, const uint32_t *b, uin
 	return k;
 }
 
-/* Holes that may cover p or q (ascending): the union of their cells' lists,
- * or every hole.  Returns the count; *buf may be reallocated. */
+/* Holes that may cover p or q (ascending): p's cell's list when q is less
+ * than half a cell away (the list covers points a cell from its cell, see
+ * build_grid), else the union of both cells' lists, or every hole.  *list
+ * gets the holes, the return value their count; *buf may be reallocated. */
 static size_t near_holes(const plenum_model *m, int all, double px, double py, double qx,
-                         double qy, uint32_t **buf, size_t *cap, uint32_t *stackbuf)
+                         double qy, const uint32_t **list, uint32_t **buf, size_t *cap,
+                         uint32_t *stackbuf)
 {
 	uint32_t na, nb;
 	const uint32_t *a = all ? NULL : plenum_model_cell(m, px, py, &na);
+	double dx = qx - px, dy = qy - py;
+	if (!all && dx * dx + dy * dy < 0.25 * m->gcell * m->gcell) {
+		*list = a;
+		return na;
+	}
 	const uint32_t *b = all ? NULL : plenum_model_cell(m, qx, qy, &nb);
 	size_t need = all ? m->n : (size_t)na + nb;
 	if (need > *cap) {
@@ -62,6 +70,7 @@ static size_t near_holes(const plenum_model *m, int all, double px, double py, d
 		*buf = nbuf;
 		*cap = need;
 	}
+	*list = *buf;
 	if (all) {
 		for (size_t j = 0; j < m->n; j++)
 			(*buf)[j] = (uint32_t)j;
@@ -78,6 +87,13 @@ static inline double drift(double x, double v, double a, double s)
 	return x + s * (v + (0.5 * s) * a);
 }
 
+/* The squared distance from (x, y) to hole j's centre. */
+static inline double sqdist(const plenum_model *m, size_t j, double x, double y)
+{
+	double dx = x - m->hx[j], dy = y - m->hy[j];
+	return dx * dx + dy * dy;
+}
+
 /* g(t) = |drift(t) - h_j|^2 - rc^2 and, in *dg, its derivative. */
 static inline double boundary(const plenum_model *m, size_t j, const plenum_state *s, double ax,
                               double ay, double t, double *dg)
@@ -88,15 +104,16 @@ static inline double boundary(const plenum_model *m, size_t j, const plenum_stat
 }
 
 /* The time in (0, h] at which hole j's cone boundary is crossed, the
- * returned time lying on the far side.  Newton's method kept inside a
+ * returned time lying on the far side; g0 and g1 are g(0) and g(h), which
+ * the caller has (the squared distances at the step's ends less rc^2).  Newton's method kept inside a
  * bracket that starts as [0, h], then a probe either side of its answer;
  * should that not close the bracket, regula falsi with the Illinois
  * modification finishes. */
 static double crossing_time(const plenum_model *m, size_t j, const plenum_state *s, double ax,
-                            double ay, double h, int in0)
+                            double ay, double h, int in0, double g0, double g1)
 {
 	double lo = 0.0, hi = h, d;
-	double glo = boundary(m, j, s, ax, ay, lo, &d), ghi = boundary(m, j, s, ax, ay, hi, &d);
+	double glo = g0, ghi = g1;
 	double tol = h * 1e-12;
 	double t = (lo * ghi - hi * glo) / (ghi - glo);
 	if (!(t > lo && t < hi))
@@ -223,8 +240,10 @@ static void piece(resolver *r, plenum_state *s, double h, int depth, const plenu
 		}
 		/* The candidates matter only when the cones covering the ends differ. */
 		size_t n = 0;
+		const uint32_t *list = NULL;
 		if (sig1 != s->sig) {
-			n = near_holes(m, r->all, s->x, s->y, x1, y1, &r->buf, &r->cap, r->stackbuf);
+			n = near_holes(m, r->all, s->x, s->y, x1, y1, &list, &r->buf, &r->cap,
+			               r->stackbuf);
 			if (n == (size_t)-1)
 				n = 0;
 		}
@@ -232,11 +251,14 @@ static void piece(resolver *r, plenum_state *s, double h, int depth, const plenu
 		double sbest = rem;
 		if (sig1 != s->sig && iter < MAX_CROSSINGS) {
 			for (size_t i = 0; i < n; i++) {
-				size_t j = r->buf[i];
-				int in0 = plenum_model_acts_(m, j, s->x, s->y);
-				if (in0 == plenum_model_acts_(m, j, x1, y1))
+				size_t j = list[i];
+				/* boundary() at 0 and at rem, the same expressions. */
+				double g0 = sqdist(m, j, s->x, s->y) - m->rc2;
+				double g1 = sqdist(m, j, x1, y1) - m->rc2;
+				int in0 = g0 < 0.0;
+				if (in0 == (g1 < 0.0))
 					continue;
-				double sj = crossing_time(m, j, s, ax, ay, rem, in0);
+				double sj = crossing_time(m, j, s, ax, ay, rem, in0, g0, g1);
 				if (best == (size_t)-1 || sj < sbest || (sj == sbest && j < best)) {
 					sbest = sj;
 					best = j;
@@ -252,7 +274,7 @@ static void piece(resolver *r, plenum_state *s, double h, int depth, const plenu
 				vy1 /= q;
 			}
 			if (r->ev && sig1 != s->sig)
-				emit_changes(m, r->buf, n, s->x, s->y, x1, y1, t0 + h, r->ev, r->payload);
+				emit_changes(m, list, n, s->x, s->y, x1, y1, t0 + h, r->ev, r->payload);
 			s->x = x1;
 			s->y = y1;
 			s->vx = vx1;
@@ -268,7 +290,7 @@ static void piece(resolver *r, plenum_state *s, double h, int depth, const plenu
 		double xs = drift(s->x, s->vx, ax, sbest), ys = drift(s->y, s->vy, ay, sbest);
 		double ox = 0.0, oy = 0.0;
 		for (size_t i = 0; i < n; i++) {
-			size_t j = r->buf[i];
+			size_t j = list[i];
 			if (!plenum_model_acts_(m, j, s->x, s->y))
 				continue;
 			double dx = xs - m->hx[j], dy = ys - m->hy[j];
@@ -291,7 +313,7 @@ static void piece(resolver *r, plenum_state *s, double h, int depth, const plenu
 		uint64_t gsig;
 		plenum_accel_(m, r->all, xs, ys, &gx, &gy, &gsig, &gd2);
 		if (r->ev)
-			emit_changes(m, r->buf, n, s->x, s->y, xs, ys, t0 + (h - rem) + sbest, r->ev,
+			emit_changes(m, list, n, s->x, s->y, xs, ys, t0 + (h - rem) + sbest, r->ev,
 			             r->payload);
 		s->x = xs;
 		s->y = ys;
@@ -364,9 +386,10 @@ static void step_end_events(const plenum_model *m, double px, double py, uint64_
 	uint32_t stackbuf[64];
 	uint32_t *buf = stackbuf;
 	size_t cap = 64;
-	size_t n = near_holes(m, 0, px, py, s->x, s->y, &buf, &cap, stackbuf);
+	const uint32_t *list = NULL;
+	size_t n = near_holes(m, 0, px, py, s->x, s->y, &list, &buf, &cap, stackbuf);
 	if (n != (size_t)-1)
-		emit_changes(m, buf, n, px, py, s->x, s->y, s->t, ev, payload);
+		emit_changes(m, list, n, px, py, s->x, s->y, s->t, ev, payload);
 	if (buf != stackbuf)
 		free(buf);
 }

@@ -60,7 +60,7 @@ typedef struct {
 } vgroup;
 
 typedef struct {
-	__m256d h, hh, w2, rc2, zero, gx0, gy0, ginv, nx, ny, z2h2, afh4;
+	__m256d h, hh, h2, near2, w2, rc2, zero, gx0, gy0, ginv, nx, ny, z2h2, afh4;
 	__m256i izero, ones;
 	__m256i pick;  /* the even 32-bit halves: one per 64-bit lane */
 	__m128i gnx;   /* cells per grid row, in each 32-bit lane */
@@ -145,111 +145,173 @@ __attribute__((target("avx2"), noinline)) static void vslow(vgroup *g, const vgr
 	g->act = act;
 }
 
-/* One step of four lanes: the scalar step's arithmetic, lane by lane. */
-__attribute__((target("avx2"), always_inline)) static inline void vstep(vgroup *g,
-                                                                        const vconst *c,
-                                                                        const plenum_model *m)
+/* The candidate lists of the cells holding the four points (X, Y), as
+ * plenum_model_cell finds them: their records in list, their counts
+ * returned, the longest in *maxc. */
+__attribute__((target("avx2"), always_inline)) static inline __m256i
+vcells(const vconst *c, const plenum_model *m, __m256d X, __m256d Y, const double *list[LANES],
+       uint32_t *maxc)
 {
-	__m256d VHX = _mm256_add_pd(g->vx, _mm256_mul_pd(c->hh, g->ax));
-	__m256d VHY = _mm256_add_pd(g->vy, _mm256_mul_pd(c->hh, g->ay));
-	__m256d X1 = _mm256_add_pd(g->x, _mm256_mul_pd(c->h, VHX));
-	__m256d Y1 = _mm256_add_pd(g->y, _mm256_mul_pd(c->h, VHY));
-	/* The cells, as plenum_model_cell finds them. */
-	__m256d FX = _mm256_mul_pd(_mm256_sub_pd(X1, c->gx0), c->ginv);
-	__m256d FY = _mm256_mul_pd(_mm256_sub_pd(Y1, c->gy0), c->ginv);
+	__m256d FX = _mm256_mul_pd(_mm256_sub_pd(X, c->gx0), c->ginv);
+	__m256d FY = _mm256_mul_pd(_mm256_sub_pd(Y, c->gy0), c->ginv);
 	__m256d ING = _mm256_and_pd(
 		_mm256_and_pd(_mm256_cmp_pd(FX, c->zero, _CMP_GE_OQ), _mm256_cmp_pd(FY, c->zero, _CMP_GE_OQ)),
 		_mm256_and_pd(_mm256_cmp_pd(FX, c->nx, _CMP_LT_OQ), _mm256_cmp_pd(FY, c->ny, _CMP_LT_OQ)));
 	/* On the grid the truncations are the index's (in range of an int, as
-	 * gnx * gny is); a lane off it takes cell 0, a corner cell that no cone
-	 * reaches (the grid's margin is wider than a cone radius). */
+	 * gnx * gny is); a lane off it takes cell 0, a corner cell that lists no
+	 * hole (the grid's margin is wider than a cone radius and a cell). */
 	__m128i CELL = _mm_add_epi32(_mm_mullo_epi32(_mm256_cvttpd_epi32(FY), c->gnx),
 	                             _mm256_cvttpd_epi32(FX));
 	CELL = _mm_and_si128(CELL, _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
 	                               _mm256_castpd_si256(ING), c->pick)));
-	/* Each lane's list, unrolled and kept in registers: counts stored to
-	 * memory and loaded back as one vector would wait for the stores. */
+	/* Unrolled and kept in registers: counts stored to memory and loaded
+	 * back as one vector would wait for the stores. */
 	uint32_t e0 = (uint32_t)_mm_cvtsi128_si32(CELL), e1 = (uint32_t)_mm_extract_epi32(CELL, 1);
 	uint32_t e2 = (uint32_t)_mm_extract_epi32(CELL, 2), e3 = (uint32_t)_mm_extract_epi32(CELL, 3);
 	uint32_t k0 = m->cstart[e0], k1 = m->cstart[e1], k2 = m->cstart[e2], k3 = m->cstart[e3];
 	uint32_t n0 = m->cstart[e0 + 1] - k0, n1 = m->cstart[e1 + 1] - k1;
 	uint32_t n2 = m->cstart[e2 + 1] - k2, n3 = m->cstart[e3 + 1] - k3;
-	const double *l0 = m->crec[k0], *l1 = m->crec[k1], *l2 = m->crec[k2], *l3 = m->crec[k3];
+	list[0] = m->crec[k0];
+	list[1] = m->crec[k1];
+	list[2] = m->crec[k2];
+	list[3] = m->crec[k3];
 	uint32_t m01 = n0 > n1 ? n0 : n1, m23 = n2 > n3 ? n2 : n3;
-	uint32_t maxc = m01 > m23 ? m01 : m23;
+	*maxc = m01 > m23 ? m01 : m23;
 	__m128i C32 = _mm_cvtsi32_si128((int)n0);
 	C32 = _mm_insert_epi32(C32, (int)n1, 1);
 	C32 = _mm_insert_epi32(C32, (int)n2, 2);
 	C32 = _mm_insert_epi32(C32, (int)n3, 3);
-	__m256i CNT = _mm256_cvtepu32_epi64(C32);
-	__m256d SX = c->zero, SY = c->zero, MD2 = c->rc2;
-	__m256i SIG1 = c->izero;
-	for (uint32_t i = 0; i < maxc; i++) {
-		const double *r0 = l0 + 4 * (size_t)i;
-		const double *r1 = l1 + 4 * (size_t)i;
-		const double *r2 = l2 + 4 * (size_t)i;
-		const double *r3 = l3 + 4 * (size_t)i;
-		/* Four records (hx, hy, ha, key) transposed into four vectors. */
-		__m256d q0 = _mm256_load_pd(r0), q1 = _mm256_load_pd(r1);
-		__m256d q2 = _mm256_load_pd(r2), q3 = _mm256_load_pd(r3);
-		__m256d t0 = _mm256_unpacklo_pd(q0, q1), t1 = _mm256_unpackhi_pd(q0, q1);
-		__m256d t2 = _mm256_unpacklo_pd(q2, q3), t3 = _mm256_unpackhi_pd(q2, q3);
-		__m256d HX = _mm256_permute2f128_pd(t0, t2, 0x20);
-		__m256d HY = _mm256_permute2f128_pd(t1, t3, 0x20);
-		__m256d DX = _mm256_sub_pd(X1, HX), DY = _mm256_sub_pd(Y1, HY);
-		__m256d D2 = _mm256_add_pd(_mm256_mul_pd(DX, DX), _mm256_mul_pd(DY, DY));
-		/* A lane past its own list reads another cell's record: not its. */
-		__m256d IN = _mm256_and_pd(_mm256_cmp_pd(D2, c->rc2, _CMP_LT_OQ),
-		                           _mm256_castsi256_pd(_mm256_cmpgt_epi64(
-		                               CNT, _mm256_set1_epi64x((long long)i))));
-		if (!_mm256_movemask_pd(IN))
-			continue;
-		__m256d HA = _mm256_permute2f128_pd(t0, t2, 0x31);
-		__m256i KEY = _mm256_castpd_si256(_mm256_permute2f128_pd(t1, t3, 0x31));
-		SIG1 = _mm256_add_epi64(SIG1, _mm256_and_si256(KEY, _mm256_castpd_si256(IN)));
-		MD2 = _mm256_blendv_pd(MD2, _mm256_min_pd(D2, MD2), IN);
-		__m256d POS = _mm256_and_pd(IN, _mm256_cmp_pd(D2, c->zero, _CMP_GT_OQ));
-		__m256d F = _mm256_div_pd(HA, _mm256_sqrt_pd(D2));
-		SX = _mm256_add_pd(SX, _mm256_and_pd(_mm256_mul_pd(F, DX), POS));
-		SY = _mm256_add_pd(SY, _mm256_and_pd(_mm256_mul_pd(F, DY), POS));
-	}
-	__m256d A1X = _mm256_sub_pd(SX, _mm256_mul_pd(c->w2, X1));
-	__m256d A1Y = _mm256_sub_pd(SY, _mm256_mul_pd(c->w2, Y1));
-	__m256d ZONE2 = _mm256_add_pd(
-		_mm256_mul_pd(c->z2h2, _mm256_add_pd(_mm256_mul_pd(VHX, VHX), _mm256_mul_pd(VHY, VHY))),
-		c->afh4);
-	__m256d NEAR = _mm256_or_pd(_mm256_cmp_pd(MD2, ZONE2, _CMP_LT_OQ),
+	return _mm256_cvtepu32_epi64(C32);
+}
+
+/* A group's step in progress: the half-step velocity, the end, its
+ * candidates and the sums over them so far. */
+typedef struct {
+	__m256d VHX, VHY, X1, Y1, SX, SY, MD2;
+	__m256i SIG1, CNT;
+	const double *list[LANES];
+	uint32_t maxc;
+} vwork;
+
+/* A step's start: the drift, and the candidates looked up at the start so
+ * that the lookup does not wait for the step's end: a list covers points
+ * within a cell of its own (see build_grid), and the step moves the lanes
+ * less than half a cell, which is checked.  A faster lane looks up at the
+ * end. */
+__attribute__((target("avx2"), always_inline)) static inline void
+vbegin(const vgroup *g, const vconst *c, const plenum_model *m, vwork *w)
+{
+	w->VHX = _mm256_add_pd(g->vx, _mm256_mul_pd(c->hh, g->ax));
+	w->VHY = _mm256_add_pd(g->vy, _mm256_mul_pd(c->hh, g->ay));
+	w->X1 = _mm256_add_pd(g->x, _mm256_mul_pd(c->h, w->VHX));
+	w->Y1 = _mm256_add_pd(g->y, _mm256_mul_pd(c->h, w->VHY));
+	w->CNT = vcells(c, m, g->x, g->y, w->list, &w->maxc);
+	__m256d MOVE2 = _mm256_mul_pd(c->h2, _mm256_add_pd(_mm256_mul_pd(w->VHX, w->VHX),
+	                                                   _mm256_mul_pd(w->VHY, w->VHY)));
+	if (_mm256_movemask_pd(_mm256_cmp_pd(MOVE2, c->near2, _CMP_NLT_UQ)))
+		w->CNT = vcells(c, m, w->X1, w->Y1, w->list, &w->maxc);
+	w->SX = c->zero;
+	w->SY = c->zero;
+	w->MD2 = c->rc2;
+	w->SIG1 = c->izero;
+}
+
+/* Candidate i of every lane: the scalar sum's next term. */
+__attribute__((target("avx2"), always_inline)) static inline void vtrip(vwork *w, const vconst *c,
+                                                                        uint32_t i)
+{
+	/* Four records (hx, hy, ha, key) transposed into four vectors. */
+	__m256d q0 = _mm256_load_pd(w->list[0] + 4 * (size_t)i);
+	__m256d q1 = _mm256_load_pd(w->list[1] + 4 * (size_t)i);
+	__m256d q2 = _mm256_load_pd(w->list[2] + 4 * (size_t)i);
+	__m256d q3 = _mm256_load_pd(w->list[3] + 4 * (size_t)i);
+	__m256d t0 = _mm256_unpacklo_pd(q0, q1), t1 = _mm256_unpackhi_pd(q0, q1);
+	__m256d t2 = _mm256_unpacklo_pd(q2, q3), t3 = _mm256_unpackhi_pd(q2, q3);
+	__m256d HX = _mm256_permute2f128_pd(t0, t2, 0x20);
+	__m256d HY = _mm256_permute2f128_pd(t1, t3, 0x20);
+	__m256d DX = _mm256_sub_pd(w->X1, HX), DY = _mm256_sub_pd(w->Y1, HY);
+	__m256d D2 = _mm256_add_pd(_mm256_mul_pd(DX, DX), _mm256_mul_pd(DY, DY));
+	/* A lane past its own list reads another cell's record: not its. */
+	__m256d IN = _mm256_and_pd(_mm256_cmp_pd(D2, c->rc2, _CMP_LT_OQ),
+	                           _mm256_castsi256_pd(_mm256_cmpgt_epi64(
+	                               w->CNT, _mm256_set1_epi64x((long long)i))));
+	if (!_mm256_movemask_pd(IN))
+		return;
+	__m256d HA = _mm256_permute2f128_pd(t0, t2, 0x31);
+	__m256i KEY = _mm256_castpd_si256(_mm256_permute2f128_pd(t1, t3, 0x31));
+	w->SIG1 = _mm256_add_epi64(w->SIG1, _mm256_and_si256(KEY, _mm256_castpd_si256(IN)));
+	w->MD2 = _mm256_blendv_pd(w->MD2, _mm256_min_pd(D2, w->MD2), IN);
+	__m256d POS = _mm256_and_pd(IN, _mm256_cmp_pd(D2, c->zero, _CMP_GT_OQ));
+	__m256d F = _mm256_div_pd(HA, _mm256_sqrt_pd(D2));
+	w->SX = _mm256_add_pd(w->SX, _mm256_and_pd(_mm256_mul_pd(F, DX), POS));
+	w->SY = _mm256_add_pd(w->SY, _mm256_and_pd(_mm256_mul_pd(F, DY), POS));
+}
+
+/* A step's end: the new acceleration and velocity, or the resolver for the
+ * lanes that crossed a cone boundary or came near an apex. */
+__attribute__((target("avx2"), always_inline)) static inline void
+vend(vgroup *g, const vconst *c, const plenum_model *m, const vwork *w)
+{
+	__m256d A1X = _mm256_sub_pd(w->SX, _mm256_mul_pd(c->w2, w->X1));
+	__m256d A1Y = _mm256_sub_pd(w->SY, _mm256_mul_pd(c->w2, w->Y1));
+	__m256d ZONE2 = _mm256_add_pd(_mm256_mul_pd(c->z2h2, _mm256_add_pd(_mm256_mul_pd(w->VHX, w->VHX),
+	                                                                   _mm256_mul_pd(w->VHY, w->VHY))),
+	                              c->afh4);
+	__m256d NEAR = _mm256_or_pd(_mm256_cmp_pd(w->MD2, ZONE2, _CMP_LT_OQ),
 	                            _mm256_cmp_pd(g->md2, ZONE2, _CMP_LT_OQ));
 	__m256d SLOW = _mm256_or_pd(NEAR,
-	                            _mm256_xor_pd(_mm256_castsi256_pd(_mm256_cmpeq_epi64(SIG1, g->sig)),
+	                            _mm256_xor_pd(_mm256_castsi256_pd(_mm256_cmpeq_epi64(w->SIG1, g->sig)),
 	                                          _mm256_castsi256_pd(c->ones)));
 	int slow = _mm256_movemask_pd(SLOW);
-	__m256d VX1 = _mm256_add_pd(VHX, _mm256_mul_pd(c->hh, A1X));
-	__m256d VY1 = _mm256_add_pd(VHY, _mm256_mul_pd(c->hh, A1Y));
+	__m256d VX1 = _mm256_add_pd(w->VHX, _mm256_mul_pd(c->hh, A1X));
+	__m256d VY1 = _mm256_add_pd(w->VHY, _mm256_mul_pd(c->hh, A1Y));
 	if (slow) {
 		vgroup n = *g;
-		n.x = X1;
-		n.y = Y1;
+		n.x = w->X1;
+		n.y = w->Y1;
 		n.vx = VX1;
 		n.vy = VY1;
 		n.ax = A1X;
 		n.ay = A1Y;
-		n.md2 = MD2;
-		n.sig = SIG1;
+		n.md2 = w->MD2;
+		n.sig = w->SIG1;
 		/* Through a copy, so that the group itself stays in registers. */
 		vgroup cur = *g;
 		vslow(&cur, &n, slow, c->step, m);
 		*g = cur;
 	} else {
-		g->x = X1;
-		g->y = Y1;
+		g->x = w->X1;
+		g->y = w->Y1;
 		g->vx = VX1;
 		g->vy = VY1;
 		g->ax = A1X;
 		g->ay = A1Y;
-		g->md2 = MD2;
+		g->md2 = w->MD2;
 	}
 	g->act = _mm256_or_si256(g->act, _mm256_xor_si256(_mm256_cmpeq_epi64(g->sig, c->izero), c->ones));
+}
+
+/* One step of two groups of four lanes, the scalar step's arithmetic lane
+ * by lane.  The groups go through each phase together, so that one group's
+ * square roots and divisions run while the other's wait on theirs. */
+__attribute__((target("avx2"), always_inline)) static inline void vstep2(vgroup *a, vgroup *b,
+                                                                         const vconst *c,
+                                                                         const plenum_model *m)
+{
+	vwork wa, wb;
+	vbegin(a, c, m, &wa);
+	vbegin(b, c, m, &wb);
+	uint32_t both = wa.maxc < wb.maxc ? wa.maxc : wb.maxc, i;
+	for (i = 0; i < both; i++) {
+		vtrip(&wa, c, i);
+		vtrip(&wb, c, i);
+	}
+	for (i = both; i < wa.maxc; i++)
+		vtrip(&wa, c, i);
+	for (i = both; i < wb.maxc; i++)
+		vtrip(&wb, c, i);
+	vend(a, c, m, &wa);
+	vend(b, c, m, &wb);
 }
 
 /* n steps of eight lanes, two groups of four interleaved so that one
@@ -261,6 +323,8 @@ __attribute__((target("avx2"))) static void steps_avx2(plenum_state *st, const p
 	vconst c;
 	c.h = _mm256_set1_pd(h);
 	c.hh = _mm256_set1_pd(0.5 * h);
+	c.h2 = _mm256_set1_pd(h2);
+	c.near2 = _mm256_set1_pd(0.25 * m->gcell * m->gcell);
 	c.w2 = _mm256_set1_pd(m->w2);
 	c.rc2 = _mm256_set1_pd(m->rc2);
 	c.zero = _mm256_setzero_pd();
@@ -280,10 +344,8 @@ __attribute__((target("avx2"))) static void steps_avx2(plenum_state *st, const p
 	vgroup a, b;
 	vload(&a, st, acted);
 	vload(&b, st + LANES, acted + LANES);
-	for (long long k = 0; k < n; k++) {
-		vstep(&a, &c, m);
-		vstep(&b, &c, m);
-	}
+	for (long long k = 0; k < n; k++)
+		vstep2(&a, &b, &c, m);
 	vstore(&a, st, acted, (double)n * h);
 	vstore(&b, st + LANES, acted + LANES, (double)n * h);
 }
