@@ -60,8 +60,8 @@ typedef struct {
 } vgroup;
 
 typedef struct {
-	__m256d h, hh, h2, near2, w2, rc2, zero, gx0, gy0, ginv, nx, ny, z2h2, afh4;
-	__m256i izero, ones;
+	__m256d h, hh, h2, near2, w2, rc2, half, one, two, twohalf, tol, sign, zone, afloor, zero, gx0, gy0, ginv, nx, ny, z2h2, afh4;
+	__m256i izero, ones, ione, lanebit;
 	__m256i pick;  /* the even 32-bit halves: one per 64-bit lane */
 	__m128i gnx;   /* cells per grid row, in each 32-bit lane */
 	double step;
@@ -122,27 +122,6 @@ __attribute__((target("avx2"), always_inline)) static inline void vstore(const v
 		st[l].t += elapsed;
 		acted[l] = oa[l] != 0;
 	}
-}
-
-/* Redoes the lanes of slow (a bit mask) that crossed a boundary or neared
- * an apex; the others take their new values. */
-__attribute__((target("avx2"), noinline)) static void vslow(vgroup *g, const vgroup *n, int slow,
-                                                            double h, const plenum_model *m)
-{
-	plenum_state before[LANES] = {{0}}, after[LANES] = {{0}};
-	int dummy[LANES] = {0, 0, 0, 0};
-	vstore(g, before, dummy, 0.0);
-	vstore(n, after, dummy, 0.0);
-	for (int l = 0; l < LANES; l++) {
-		if (!(slow >> l & 1))
-			continue;
-		plenum_step_end_ e = {after[l].ax, after[l].ay, after[l].md2, after[l].sig};
-		after[l] = before[l];
-		plenum_verlet_resolve_end_(&after[l], m, h, 0, &e);
-	}
-	__m256i act = g->act;
-	vload(g, after, dummy);
-	g->act = act;
 }
 
 /* The candidate lists of the cells holding the four points (X, Y), as
@@ -247,6 +226,260 @@ __attribute__((target("avx2"), always_inline)) static inline void vtrip(vwork *w
 	w->SY = _mm256_add_pd(w->SY, _mm256_and_pd(_mm256_mul_pd(F, DY), POS));
 }
 
+/* The acceleration, membership signature and least squared distance at the
+ * four points (PX, PY), as plenum_model_accel_grid finds them. */
+__attribute__((target("avx2"), always_inline)) static inline void
+vaccel(const vconst *c, const plenum_model *m, __m256d PX, __m256d PY, __m256d *AX, __m256d *AY,
+       __m256i *SIG, __m256d *MD2)
+{
+	vwork w;
+	w.X1 = PX;
+	w.Y1 = PY;
+	w.CNT = vcells(c, m, PX, PY, w.list, &w.maxc);
+	w.SX = c->zero;
+	w.SY = c->zero;
+	w.MD2 = c->rc2;
+	w.SIG1 = c->izero;
+	for (uint32_t i = 0; i < w.maxc; i++)
+		vtrip(&w, c, i);
+	*AX = _mm256_sub_pd(w.SX, _mm256_mul_pd(c->w2, PX));
+	*AY = _mm256_sub_pd(w.SY, _mm256_mul_pd(c->w2, PY));
+	*SIG = w.SIG1;
+	*MD2 = w.MD2;
+}
+
+/* g(T) and its derivative *D for the crossing holes (HX, HY), as the
+ * resolver's boundary() computes them. */
+__attribute__((target("avx2"), always_inline)) static inline __m256d
+vboundary(const vconst *c, const vgroup *g, __m256d HX, __m256d HY, __m256d T, __m256d *D)
+{
+	__m256d HT = _mm256_mul_pd(c->half, T);
+	__m256d GX = _mm256_sub_pd(
+		_mm256_add_pd(g->x, _mm256_mul_pd(T, _mm256_add_pd(g->vx, _mm256_mul_pd(HT, g->ax)))), HX);
+	__m256d GY = _mm256_sub_pd(
+		_mm256_add_pd(g->y, _mm256_mul_pd(T, _mm256_add_pd(g->vy, _mm256_mul_pd(HT, g->ay)))), HY);
+	*D = _mm256_mul_pd(c->two,
+	                   _mm256_add_pd(_mm256_mul_pd(GX, _mm256_add_pd(g->vx, _mm256_mul_pd(T, g->ax))),
+	                                 _mm256_mul_pd(GY, _mm256_add_pd(g->vy, _mm256_mul_pd(T, g->ay)))));
+	return _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(GX, GX), _mm256_mul_pd(GY, GY)), c->rc2);
+}
+
+/* Moves the bracket's end on T's side to T, in the lanes of mask U. */
+__attribute__((target("avx2"), always_inline)) static inline void
+vbracket(__m256d U, __m256d G, __m256d T, __m256d IN0, __m256d zero, __m256d *LO, __m256d *GLO,
+         __m256d *HI, __m256d *GHI)
+{
+	/* (g < 0) == in0: T lies on the start's side. */
+	__m256d NEARSIDE = _mm256_xor_pd(_mm256_cmp_pd(G, zero, _CMP_LT_OQ), IN0);
+	NEARSIDE = _mm256_andnot_pd(NEARSIDE, U);
+	__m256d FARSIDE = _mm256_andnot_pd(NEARSIDE, U);
+	*LO = _mm256_blendv_pd(*LO, T, NEARSIDE);
+	*GLO = _mm256_blendv_pd(*GLO, G, NEARSIDE);
+	*HI = _mm256_blendv_pd(*HI, T, FARSIDE);
+	*GHI = _mm256_blendv_pd(*GHI, G, FARSIDE);
+}
+
+/* The lanes of lanes (a bit mask), which crossed a cone boundary away
+ * from any apex, in the common case: one hole's boundary crossed, away from any apex, nothing
+ * more to locate in the rest of the step.  Every lane does the resolver's
+ * operations in the resolver's order (src/sim.c: piece, crossing_time), so
+ * the states are the resolver's own; a lane off the common case is left to
+ * the resolver.  n holds the plain step's end.  Returns the lanes done. */
+__attribute__((target("avx2"), always_inline)) static inline int
+vcross(vgroup *g, const vgroup *n, int lanes, const vconst *c, const plenum_model *m)
+{
+	__m256d ACT = _mm256_castsi256_pd(_mm256_cmpgt_epi64(
+		_mm256_and_si256(_mm256_set1_epi64x(lanes), c->lanebit), c->izero));
+	/* The resolver takes the start's cell list when the end is less than
+	 * half a cell away. */
+	__m256d MX = _mm256_sub_pd(n->x, g->x), MY = _mm256_sub_pd(n->y, g->y);
+	ACT = _mm256_and_pd(ACT, _mm256_cmp_pd(_mm256_add_pd(_mm256_mul_pd(MX, MX), _mm256_mul_pd(MY, MY)),
+	                                       c->near2, _CMP_LT_OQ));
+	if (!_mm256_movemask_pd(ACT))
+		return 0;
+	const double *list[LANES];
+	uint32_t maxc;
+	__m256i CNT = vcells(c, m, g->x, g->y, list, &maxc);
+	/* The candidates whose cover differs between the ends: exactly one. */
+	__m256d JHX = c->zero, JHY = c->zero, JG0 = c->one, JG1 = c->one, IN0 = c->zero;
+	__m256i NCH = c->izero;
+	for (uint32_t i = 0; i < maxc; i++) {
+		__m256d q0 = _mm256_load_pd(list[0] + 4 * (size_t)i);
+		__m256d q1 = _mm256_load_pd(list[1] + 4 * (size_t)i);
+		__m256d q2 = _mm256_load_pd(list[2] + 4 * (size_t)i);
+		__m256d q3 = _mm256_load_pd(list[3] + 4 * (size_t)i);
+		__m256d t0 = _mm256_unpacklo_pd(q0, q1), t1 = _mm256_unpackhi_pd(q0, q1);
+		__m256d t2 = _mm256_unpacklo_pd(q2, q3), t3 = _mm256_unpackhi_pd(q2, q3);
+		__m256d HX = _mm256_permute2f128_pd(t0, t2, 0x20);
+		__m256d HY = _mm256_permute2f128_pd(t1, t3, 0x20);
+		__m256d AX0 = _mm256_sub_pd(g->x, HX), AY0 = _mm256_sub_pd(g->y, HY);
+		__m256d BX1 = _mm256_sub_pd(n->x, HX), BY1 = _mm256_sub_pd(n->y, HY);
+		__m256d G0 = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(AX0, AX0), _mm256_mul_pd(AY0, AY0)),
+		                           c->rc2);
+		__m256d G1 = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(BX1, BX1), _mm256_mul_pd(BY1, BY1)),
+		                           c->rc2);
+		__m256d I0 = _mm256_cmp_pd(G0, c->zero, _CMP_LT_OQ);
+		__m256d CH = _mm256_xor_pd(I0, _mm256_cmp_pd(G1, c->zero, _CMP_LT_OQ));
+		CH = _mm256_and_pd(CH, _mm256_castsi256_pd(_mm256_cmpgt_epi64(
+		                           CNT, _mm256_set1_epi64x((long long)i))));
+		NCH = _mm256_sub_epi64(NCH, _mm256_castpd_si256(CH));
+		JHX = _mm256_blendv_pd(JHX, HX, CH);
+		JHY = _mm256_blendv_pd(JHY, HY, CH);
+		JG0 = _mm256_blendv_pd(JG0, G0, CH);
+		JG1 = _mm256_blendv_pd(JG1, G1, CH);
+		IN0 = _mm256_blendv_pd(IN0, I0, CH);
+	}
+	ACT = _mm256_and_pd(ACT, _mm256_castsi256_pd(_mm256_cmpeq_epi64(NCH, c->ione)));
+	if (!_mm256_movemask_pd(ACT))
+		return 0;
+	/* crossing_time: the secant start, Newton's method in the bracket, a
+	 * probe either side. */
+	__m256d H = c->h, TOL = c->tol, D;
+	__m256d LO = c->zero, HI = H, GLO = JG0, GHI = JG1;
+	__m256d T = _mm256_div_pd(_mm256_sub_pd(_mm256_mul_pd(LO, GHI), _mm256_mul_pd(HI, GLO)),
+	                          _mm256_sub_pd(GHI, GLO));
+	__m256d MID = _mm256_mul_pd(c->half, _mm256_add_pd(LO, HI));
+	__m256d INSIDE = _mm256_and_pd(_mm256_cmp_pd(T, LO, _CMP_GT_OQ), _mm256_cmp_pd(T, HI, _CMP_LT_OQ));
+	T = _mm256_blendv_pd(MID, T, INSIDE);
+	__m256d RUN = ACT;
+	for (int it = 0; it < 8 && _mm256_movemask_pd(RUN); it++) {
+		__m256d G = vboundary(c, g, JHX, JHY, T, &D);
+		vbracket(RUN, G, T, IN0, c->zero, &LO, &GLO, &HI, &GHI);
+		RUN = _mm256_andnot_pd(_mm256_cmp_pd(G, c->zero, _CMP_EQ_OQ), RUN);
+		MID = _mm256_mul_pd(c->half, _mm256_add_pd(LO, HI));
+		__m256d NEXT = _mm256_blendv_pd(MID, _mm256_sub_pd(T, _mm256_div_pd(G, D)),
+		                                _mm256_cmp_pd(D, c->zero, _CMP_NEQ_UQ));
+		INSIDE = _mm256_and_pd(_mm256_cmp_pd(NEXT, LO, _CMP_GT_OQ),
+		                       _mm256_cmp_pd(NEXT, HI, _CMP_LT_OQ));
+		NEXT = _mm256_blendv_pd(MID, NEXT, INSIDE);
+		__m256d STEP = _mm256_andnot_pd(c->sign, _mm256_sub_pd(NEXT, T));
+		T = _mm256_blendv_pd(T, NEXT, RUN);
+		RUN = _mm256_andnot_pd(_mm256_cmp_pd(STEP, TOL, _CMP_LT_OQ), RUN);
+	}
+	__m256d P[2] = {_mm256_sub_pd(T, TOL), _mm256_add_pd(T, TOL)};
+	for (int k = 0; k < 2; k++) {
+		__m256d U = _mm256_and_pd(ACT, _mm256_and_pd(_mm256_cmp_pd(P[k], LO, _CMP_GT_OQ),
+		                                             _mm256_cmp_pd(P[k], HI, _CMP_LT_OQ)));
+		__m256d G = vboundary(c, g, JHX, JHY, P[k], &D);
+		vbracket(U, G, P[k], IN0, c->zero, &LO, &GLO, &HI, &GHI);
+	}
+	/* A bracket still open takes regula falsi: the resolver's. */
+	ACT = _mm256_andnot_pd(
+		_mm256_cmp_pd(_mm256_sub_pd(HI, LO), _mm256_mul_pd(c->twohalf, TOL), _CMP_GT_OQ), ACT);
+	__m256d SB = HI;
+	/* Drift to the crossing; close the kick with the field of the cones that
+	 * covered the start. */
+	__m256d HB = _mm256_mul_pd(c->half, SB);
+	__m256d XS = _mm256_add_pd(g->x, _mm256_mul_pd(SB, _mm256_add_pd(g->vx, _mm256_mul_pd(HB, g->ax))));
+	__m256d YS = _mm256_add_pd(g->y, _mm256_mul_pd(SB, _mm256_add_pd(g->vy, _mm256_mul_pd(HB, g->ay))));
+	__m256d OX = c->zero, OY = c->zero;
+	for (uint32_t i = 0; i < maxc; i++) {
+		__m256d q0 = _mm256_load_pd(list[0] + 4 * (size_t)i);
+		__m256d q1 = _mm256_load_pd(list[1] + 4 * (size_t)i);
+		__m256d q2 = _mm256_load_pd(list[2] + 4 * (size_t)i);
+		__m256d q3 = _mm256_load_pd(list[3] + 4 * (size_t)i);
+		__m256d t0 = _mm256_unpacklo_pd(q0, q1), t1 = _mm256_unpackhi_pd(q0, q1);
+		__m256d t2 = _mm256_unpacklo_pd(q2, q3), t3 = _mm256_unpackhi_pd(q2, q3);
+		__m256d HX = _mm256_permute2f128_pd(t0, t2, 0x20);
+		__m256d HY = _mm256_permute2f128_pd(t1, t3, 0x20);
+		__m256d HA = _mm256_permute2f128_pd(t0, t2, 0x31);
+		__m256d AX0 = _mm256_sub_pd(g->x, HX), AY0 = _mm256_sub_pd(g->y, HY);
+		__m256d ON = _mm256_and_pd(
+			_mm256_cmp_pd(_mm256_add_pd(_mm256_mul_pd(AX0, AX0), _mm256_mul_pd(AY0, AY0)), c->rc2,
+			              _CMP_LT_OQ),
+			_mm256_castsi256_pd(_mm256_cmpgt_epi64(CNT, _mm256_set1_epi64x((long long)i))));
+		__m256d DX = _mm256_sub_pd(XS, HX), DY = _mm256_sub_pd(YS, HY);
+		__m256d D2 = _mm256_add_pd(_mm256_mul_pd(DX, DX), _mm256_mul_pd(DY, DY));
+		ON = _mm256_and_pd(ON, _mm256_and_pd(ACT, _mm256_cmp_pd(D2, c->zero, _CMP_GT_OQ)));
+		if (!_mm256_movemask_pd(ON))
+			continue;
+		__m256d F = _mm256_div_pd(HA, _mm256_sqrt_pd(D2));
+		OX = _mm256_add_pd(OX, _mm256_and_pd(_mm256_mul_pd(F, DX), ON));
+		OY = _mm256_add_pd(OY, _mm256_and_pd(_mm256_mul_pd(F, DY), ON));
+	}
+	OX = _mm256_sub_pd(OX, _mm256_mul_pd(c->w2, XS));
+	OY = _mm256_sub_pd(OY, _mm256_mul_pd(c->w2, YS));
+	__m256d VXS = _mm256_add_pd(_mm256_add_pd(g->vx, _mm256_mul_pd(HB, g->ax)), _mm256_mul_pd(HB, OX));
+	__m256d VYS = _mm256_add_pd(_mm256_add_pd(g->vy, _mm256_mul_pd(HB, g->ay)), _mm256_mul_pd(HB, OY));
+	__m256d GX, GY, GD2;
+	__m256i GSIG;
+	vaccel(c, m, XS, YS, &GX, &GY, &GSIG, &GD2);
+	/* The rest of the step, which must see no further crossing or apex. */
+	__m256d REM = _mm256_sub_pd(H, SB);
+	ACT = _mm256_and_pd(ACT, _mm256_cmp_pd(REM, c->zero, _CMP_GT_OQ));
+	__m256d HH = _mm256_mul_pd(c->half, REM);
+	__m256d VHX = _mm256_add_pd(VXS, _mm256_mul_pd(HH, GX));
+	__m256d VHY = _mm256_add_pd(VYS, _mm256_mul_pd(HH, GY));
+	__m256d X1 = _mm256_add_pd(XS, _mm256_mul_pd(REM, VHX));
+	__m256d Y1 = _mm256_add_pd(YS, _mm256_mul_pd(REM, VHY));
+	__m256d A1X, A1Y, MD2;
+	__m256i SIG1;
+	vaccel(c, m, X1, Y1, &A1X, &A1Y, &SIG1, &MD2);
+	__m256d R2 = _mm256_mul_pd(REM, REM);
+	__m256d ZONE2 = _mm256_add_pd(
+		_mm256_mul_pd(_mm256_mul_pd(c->zone, R2),
+		              _mm256_add_pd(_mm256_mul_pd(VHX, VHX), _mm256_mul_pd(VHY, VHY))),
+		_mm256_mul_pd(c->afloor, _mm256_mul_pd(R2, R2)));
+	ACT = _mm256_andnot_pd(_mm256_or_pd(_mm256_cmp_pd(MD2, ZONE2, _CMP_LT_OQ),
+	                                    _mm256_cmp_pd(GD2, ZONE2, _CMP_LT_OQ)),
+	                       ACT);
+	ACT = _mm256_and_pd(ACT, _mm256_castsi256_pd(_mm256_cmpeq_epi64(SIG1, GSIG)));
+	int done = _mm256_movemask_pd(ACT);
+	if (!done)
+		return 0;
+	g->x = _mm256_blendv_pd(g->x, X1, ACT);
+	g->y = _mm256_blendv_pd(g->y, Y1, ACT);
+	g->vx = _mm256_blendv_pd(g->vx, _mm256_add_pd(VHX, _mm256_mul_pd(HH, A1X)), ACT);
+	g->vy = _mm256_blendv_pd(g->vy, _mm256_add_pd(VHY, _mm256_mul_pd(HH, A1Y)), ACT);
+	g->ax = _mm256_blendv_pd(g->ax, A1X, ACT);
+	g->ay = _mm256_blendv_pd(g->ay, A1Y, ACT);
+	g->md2 = _mm256_blendv_pd(g->md2, MD2, ACT);
+	g->sig = _mm256_castpd_si256(
+		_mm256_blendv_pd(_mm256_castsi256_pd(g->sig), _mm256_castsi256_pd(SIG1), ACT));
+	return done;
+}
+
+/* Redoes the lanes of slow (a bit mask) that crossed a boundary or neared
+ * an apex (those of near), by vcross or the resolver; the others take the
+ * plain step's end n. */
+__attribute__((target("avx2"), noinline)) static void vslow(vgroup *g, const vgroup *n, int slow,
+                                                            int near, const vconst *c,
+                                                            const plenum_model *m)
+{
+	vgroup cur = *g;
+	int done = vcross(&cur, n, slow & ~near, c, m);
+	int rest = slow & ~done;
+	if (rest) {
+		plenum_state before[LANES] = {{0}}, after[LANES] = {{0}};
+		int dummy[LANES] = {0, 0, 0, 0};
+		vstore(g, before, dummy, 0.0);
+		vstore(n, after, dummy, 0.0);
+		for (int l = 0; l < LANES; l++) {
+			if (!(rest >> l & 1))
+				continue;
+			plenum_step_end_ e = {after[l].ax, after[l].ay, after[l].md2, after[l].sig};
+			after[l] = before[l];
+			plenum_verlet_resolve_end_(&after[l], m, c->step, 0, &e);
+		}
+		vstore(&cur, before, dummy, 0.0);
+		for (int l = 0; l < LANES; l++)
+			if (!(rest >> l & 1))
+				after[l] = before[l];
+		vload(&cur, after, dummy);
+	}
+	__m256d KEEP = _mm256_castsi256_pd(_mm256_cmpgt_epi64(
+		_mm256_and_si256(_mm256_set1_epi64x(slow), c->lanebit), c->izero));
+	g->x = _mm256_blendv_pd(n->x, cur.x, KEEP);
+	g->y = _mm256_blendv_pd(n->y, cur.y, KEEP);
+	g->vx = _mm256_blendv_pd(n->vx, cur.vx, KEEP);
+	g->vy = _mm256_blendv_pd(n->vy, cur.vy, KEEP);
+	g->ax = _mm256_blendv_pd(n->ax, cur.ax, KEEP);
+	g->ay = _mm256_blendv_pd(n->ay, cur.ay, KEEP);
+	g->md2 = _mm256_blendv_pd(n->md2, cur.md2, KEEP);
+	g->sig = _mm256_castpd_si256(_mm256_blendv_pd(_mm256_castsi256_pd(n->sig),
+	                                              _mm256_castsi256_pd(cur.sig), KEEP));
+}
+
 /* A step's end: the new acceleration and velocity, or the resolver for the
  * lanes that crossed a cone boundary or came near an apex. */
 __attribute__((target("avx2"), always_inline)) static inline void
@@ -263,6 +496,7 @@ vend(vgroup *g, const vconst *c, const plenum_model *m, const vwork *w)
 	                            _mm256_xor_pd(_mm256_castsi256_pd(_mm256_cmpeq_epi64(w->SIG1, g->sig)),
 	                                          _mm256_castsi256_pd(c->ones)));
 	int slow = _mm256_movemask_pd(SLOW);
+	int near = _mm256_movemask_pd(NEAR);
 	__m256d VX1 = _mm256_add_pd(w->VHX, _mm256_mul_pd(c->hh, A1X));
 	__m256d VY1 = _mm256_add_pd(w->VHY, _mm256_mul_pd(c->hh, A1Y));
 	if (slow) {
@@ -277,7 +511,7 @@ vend(vgroup *g, const vconst *c, const plenum_model *m, const vwork *w)
 		n.sig = w->SIG1;
 		/* Through a copy, so that the group itself stays in registers. */
 		vgroup cur = *g;
-		vslow(&cur, &n, slow, c->step, m);
+		vslow(&cur, &n, slow, near, c, m);
 		*g = cur;
 	} else {
 		g->x = w->X1;
@@ -336,6 +570,16 @@ __attribute__((target("avx2"))) static void steps_avx2(plenum_state *st, const p
 	c.z2h2 = _mm256_set1_pd((PLENUM_APEX_ZONE * PLENUM_APEX_ZONE) * h2);
 	c.afh4 = _mm256_set1_pd(m->afloor * (h2 * h2));
 	c.izero = _mm256_setzero_si256();
+	c.half = _mm256_set1_pd(0.5);
+	c.one = _mm256_set1_pd(1.0);
+	c.two = _mm256_set1_pd(2.0);
+	c.twohalf = _mm256_set1_pd(2.5);
+	c.tol = _mm256_set1_pd(h * 1e-12);
+	c.sign = _mm256_set1_pd(-0.0);
+	c.zone = _mm256_set1_pd(PLENUM_APEX_ZONE * PLENUM_APEX_ZONE);
+	c.afloor = _mm256_set1_pd(m->afloor);
+	c.ione = _mm256_set1_epi64x(1);
+	c.lanebit = _mm256_setr_epi64x(1, 2, 4, 8);
 	c.ones = _mm256_set1_epi64x(-1);
 	c.pick = _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6);
 	c.gnx = _mm_set1_epi32(m->gnx);
