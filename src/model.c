@@ -82,9 +82,9 @@ static double rect_distance(double px, double py, double x0, double y0, double x
 
 /* The candidate grid: cells of a sixteenth of the cone radius, so a list
  * holds the acting holes and a thin fringe.  A cell lists every hole whose
- * cone comes within one cell of it, so that its list also serves any point
- * less than a cell away: the batched lanes look up a step's candidates at
- * its start, before its end is known. */
+ * cone comes within half a cell of it, so that its list also serves any
+ * point less than half a cell away (PLENUM_GRID_NEAR): the batched lanes
+ * look up a step's candidates at its start, before its end is known. */
 static int build_grid(plenum_model *m)
 {
 	m->gnx = m->gny = 0;
@@ -133,7 +133,7 @@ static int build_grid(plenum_model *m)
 	m->gx0 = x0;
 	m->gy0 = y0;
 	m->ginv = 1.0 / cell;
-	m->gcell = cell;
+	m->gnear2 = (PLENUM_GRID_NEAR * cell) * (PLENUM_GRID_NEAR * cell);
 	m->gnx = (int)nx;
 	m->gny = (int)ny;
 	size_t ncell = (size_t)m->gnx * (size_t)m->gny;
@@ -143,7 +143,7 @@ static int build_grid(plenum_model *m)
 	/* A cell's true extent, widened by a hair so that rounding in the cell
 	 * index can never put a point outside the cell it is filed under. */
 	double eps = cell * 1e-6;
-	double reach = m->rc + cell + eps;
+	double reach = m->rc + PLENUM_GRID_NEAR * cell + eps;
 	int span = (int)ceil(reach / cell) + 1;
 	/* Two passes: count, then fill, walking each hole's neighbourhood. */
 	for (int pass = 0; pass < 2; pass++) {

@@ -13,6 +13,10 @@
  * the jet's direction turns fast) is split until it no longer does. */
 #define PLENUM_APEX_ZONE 4.0
 
+/* A cell's list holds every hole whose cone comes within this many cells of
+ * the cell, so that it serves any point that near. */
+#define PLENUM_GRID_NEAR 0.5
+
 struct plenum_model {
 	plenum_model_kind kind;
 	double w2;       /* 1/s^2, g / L */
@@ -39,7 +43,7 @@ struct plenum_model {
 	 * no cone. */
 	double gx0, gy0; /* m, lower-left corner */
 	double ginv;     /* 1/m, cells per metre */
-	double gcell;    /* m, a cell's side; a list covers points this near its cell */
+	double gnear2;   /* m^2, (PLENUM_GRID_NEAR cells)^2: a list serves points this near its cell */
 	int gnx, gny;
 	uint32_t *cstart; /* gnx*gny + 1 offsets into clist */
 	uint32_t *clist;

@@ -45,9 +45,8 @@ static size_t merge_lists(const uint32_t *a, uint32_t na, const uint32_t *b, uin
 	return k;
 }
 
-/* Holes that may cover p or q (ascending): p's cell's list when q is less
- * than half a cell away (the list covers points a cell from its cell, see
- * build_grid), else the union of both cells' lists, or every hole.  *list
+/* Holes that may cover p or q (ascending): p's cell's list when q is near
+ * enough for it (see build_grid), else the union of both cells' lists, or every hole.  *list
  * gets the holes, the return value their count; *buf may be reallocated. */
 static size_t near_holes(const plenum_model *m, int all, double px, double py, double qx,
                          double qy, const uint32_t **list, uint32_t **buf, size_t *cap,
@@ -56,7 +55,7 @@ static size_t near_holes(const plenum_model *m, int all, double px, double py, d
 	uint32_t na, nb;
 	const uint32_t *a = all ? NULL : plenum_model_cell(m, px, py, &na);
 	double dx = qx - px, dy = qy - py;
-	if (!all && dx * dx + dy * dy < 0.25 * m->gcell * m->gcell) {
+	if (!all && dx * dx + dy * dy < m->gnear2) {
 		*list = a;
 		return na;
 	}

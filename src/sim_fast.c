@@ -173,9 +173,9 @@ typedef struct {
 } vwork;
 
 /* A step's start: the drift, and the candidates looked up at the start so
- * that the lookup does not wait for the step's end: a list covers points
- * within a cell of its own (see build_grid), and the step moves the lanes
- * less than half a cell, which is checked.  A faster lane looks up at the
+ * that the lookup does not wait for the step's end: a list serves points
+ * near its cell (PLENUM_GRID_NEAR, see build_grid), and the step moves the
+ * lanes less than that, which is checked.  A faster lane looks up at the
  * end. */
 __attribute__((target("avx2"), always_inline)) static inline void
 vbegin(const vgroup *g, const vconst *c, const plenum_model *m, vwork *w)
@@ -290,8 +290,8 @@ vcross(vgroup *g, const vgroup *n, int lanes, const vconst *c, const plenum_mode
 {
 	__m256d ACT = _mm256_castsi256_pd(_mm256_cmpgt_epi64(
 		_mm256_and_si256(_mm256_set1_epi64x(lanes), c->lanebit), c->izero));
-	/* The resolver takes the start's cell list when the end is less than
-	 * half a cell away. */
+	/* The resolver takes the start's cell list when the end is near enough
+	 * for it. */
 	__m256d MX = _mm256_sub_pd(n->x, g->x), MY = _mm256_sub_pd(n->y, g->y);
 	ACT = _mm256_and_pd(ACT, _mm256_cmp_pd(_mm256_add_pd(_mm256_mul_pd(MX, MX), _mm256_mul_pd(MY, MY)),
 	                                       c->near2, _CMP_LT_OQ));
@@ -372,7 +372,16 @@ vcross(vgroup *g, const vgroup *n, int lanes, const vconst *c, const plenum_mode
 	__m256d HB = _mm256_mul_pd(c->half, SB);
 	__m256d XS = _mm256_add_pd(g->x, _mm256_mul_pd(SB, _mm256_add_pd(g->vx, _mm256_mul_pd(HB, g->ax))));
 	__m256d YS = _mm256_add_pd(g->y, _mm256_mul_pd(SB, _mm256_add_pd(g->vy, _mm256_mul_pd(HB, g->ay))));
-	__m256d OX = c->zero, OY = c->zero;
+	/* At the crossing, one pass over the start's list gives both the field
+	 * of the cones that covered the start and the field there (the list
+	 * serves points near the start; one farther looks up its own). */
+	__m256d OX = c->zero, OY = c->zero, SX = c->zero, SY = c->zero, GD2 = c->rc2;
+	__m256i GSIG = c->izero;
+	__m256d SX0 = _mm256_sub_pd(XS, g->x), SY0 = _mm256_sub_pd(YS, g->y);
+	int far = _mm256_movemask_pd(_mm256_andnot_pd(
+		_mm256_cmp_pd(_mm256_add_pd(_mm256_mul_pd(SX0, SX0), _mm256_mul_pd(SY0, SY0)), c->near2,
+		              _CMP_LT_OQ),
+		ACT));
 	for (uint32_t i = 0; i < maxc; i++) {
 		__m256d q0 = _mm256_load_pd(list[0] + 4 * (size_t)i);
 		__m256d q1 = _mm256_load_pd(list[1] + 4 * (size_t)i);
@@ -383,27 +392,37 @@ vcross(vgroup *g, const vgroup *n, int lanes, const vconst *c, const plenum_mode
 		__m256d HX = _mm256_permute2f128_pd(t0, t2, 0x20);
 		__m256d HY = _mm256_permute2f128_pd(t1, t3, 0x20);
 		__m256d HA = _mm256_permute2f128_pd(t0, t2, 0x31);
+		__m256i KEY = _mm256_castpd_si256(_mm256_permute2f128_pd(t1, t3, 0x31));
+		__m256d VALID = _mm256_castsi256_pd(
+			_mm256_cmpgt_epi64(CNT, _mm256_set1_epi64x((long long)i)));
 		__m256d AX0 = _mm256_sub_pd(g->x, HX), AY0 = _mm256_sub_pd(g->y, HY);
 		__m256d ON = _mm256_and_pd(
 			_mm256_cmp_pd(_mm256_add_pd(_mm256_mul_pd(AX0, AX0), _mm256_mul_pd(AY0, AY0)), c->rc2,
 			              _CMP_LT_OQ),
-			_mm256_castsi256_pd(_mm256_cmpgt_epi64(CNT, _mm256_set1_epi64x((long long)i))));
+			VALID);
 		__m256d DX = _mm256_sub_pd(XS, HX), DY = _mm256_sub_pd(YS, HY);
 		__m256d D2 = _mm256_add_pd(_mm256_mul_pd(DX, DX), _mm256_mul_pd(DY, DY));
-		ON = _mm256_and_pd(ON, _mm256_and_pd(ACT, _mm256_cmp_pd(D2, c->zero, _CMP_GT_OQ)));
-		if (!_mm256_movemask_pd(ON))
-			continue;
+		__m256d IN = _mm256_and_pd(_mm256_cmp_pd(D2, c->rc2, _CMP_LT_OQ), VALID);
+		__m256d POS = _mm256_cmp_pd(D2, c->zero, _CMP_GT_OQ);
+		GSIG = _mm256_add_epi64(GSIG, _mm256_and_si256(KEY, _mm256_castpd_si256(IN)));
+		GD2 = _mm256_blendv_pd(GD2, _mm256_min_pd(D2, GD2), IN);
 		__m256d F = _mm256_div_pd(HA, _mm256_sqrt_pd(D2));
-		OX = _mm256_add_pd(OX, _mm256_and_pd(_mm256_mul_pd(F, DX), ON));
-		OY = _mm256_add_pd(OY, _mm256_and_pd(_mm256_mul_pd(F, DY), ON));
+		__m256d FX = _mm256_mul_pd(F, DX), FY = _mm256_mul_pd(F, DY);
+		ON = _mm256_and_pd(ON, POS);
+		IN = _mm256_and_pd(IN, POS);
+		OX = _mm256_add_pd(OX, _mm256_and_pd(FX, ON));
+		OY = _mm256_add_pd(OY, _mm256_and_pd(FY, ON));
+		SX = _mm256_add_pd(SX, _mm256_and_pd(FX, IN));
+		SY = _mm256_add_pd(SY, _mm256_and_pd(FY, IN));
 	}
 	OX = _mm256_sub_pd(OX, _mm256_mul_pd(c->w2, XS));
 	OY = _mm256_sub_pd(OY, _mm256_mul_pd(c->w2, YS));
+	__m256d GX = _mm256_sub_pd(SX, _mm256_mul_pd(c->w2, XS));
+	__m256d GY = _mm256_sub_pd(SY, _mm256_mul_pd(c->w2, YS));
+	if (far)
+		vaccel(c, m, XS, YS, &GX, &GY, &GSIG, &GD2);
 	__m256d VXS = _mm256_add_pd(_mm256_add_pd(g->vx, _mm256_mul_pd(HB, g->ax)), _mm256_mul_pd(HB, OX));
 	__m256d VYS = _mm256_add_pd(_mm256_add_pd(g->vy, _mm256_mul_pd(HB, g->ay)), _mm256_mul_pd(HB, OY));
-	__m256d GX, GY, GD2;
-	__m256i GSIG;
-	vaccel(c, m, XS, YS, &GX, &GY, &GSIG, &GD2);
 	/* The rest of the step, which must see no further crossing or apex. */
 	__m256d REM = _mm256_sub_pd(H, SB);
 	ACT = _mm256_and_pd(ACT, _mm256_cmp_pd(REM, c->zero, _CMP_GT_OQ));
@@ -414,7 +433,30 @@ vcross(vgroup *g, const vgroup *n, int lanes, const vconst *c, const plenum_mode
 	__m256d Y1 = _mm256_add_pd(YS, _mm256_mul_pd(REM, VHY));
 	__m256d A1X, A1Y, MD2;
 	__m256i SIG1;
-	vaccel(c, m, X1, Y1, &A1X, &A1Y, &SIG1, &MD2);
+	__m256d EX0 = _mm256_sub_pd(X1, g->x), EY0 = _mm256_sub_pd(Y1, g->y);
+	if (_mm256_movemask_pd(_mm256_andnot_pd(
+		    _mm256_cmp_pd(_mm256_add_pd(_mm256_mul_pd(EX0, EX0), _mm256_mul_pd(EY0, EY0)),
+		                  c->near2, _CMP_LT_OQ),
+		    ACT))) {
+		vaccel(c, m, X1, Y1, &A1X, &A1Y, &SIG1, &MD2);
+	} else {
+		vwork w;
+		w.X1 = X1;
+		w.Y1 = Y1;
+		w.CNT = CNT;
+		for (int l = 0; l < LANES; l++)
+			w.list[l] = list[l];
+		w.SX = c->zero;
+		w.SY = c->zero;
+		w.MD2 = c->rc2;
+		w.SIG1 = c->izero;
+		for (uint32_t i = 0; i < maxc; i++)
+			vtrip(&w, c, i);
+		A1X = _mm256_sub_pd(w.SX, _mm256_mul_pd(c->w2, X1));
+		A1Y = _mm256_sub_pd(w.SY, _mm256_mul_pd(c->w2, Y1));
+		SIG1 = w.SIG1;
+		MD2 = w.MD2;
+	}
 	__m256d R2 = _mm256_mul_pd(REM, REM);
 	__m256d ZONE2 = _mm256_add_pd(
 		_mm256_mul_pd(_mm256_mul_pd(c->zone, R2),
@@ -558,7 +600,7 @@ __attribute__((target("avx2"))) static void steps_avx2(plenum_state *st, const p
 	c.h = _mm256_set1_pd(h);
 	c.hh = _mm256_set1_pd(0.5 * h);
 	c.h2 = _mm256_set1_pd(h2);
-	c.near2 = _mm256_set1_pd(0.25 * m->gcell * m->gcell);
+	c.near2 = _mm256_set1_pd(m->gnear2);
 	c.w2 = _mm256_set1_pd(m->w2);
 	c.rc2 = _mm256_set1_pd(m->rc2);
 	c.zero = _mm256_setzero_pd();
