@@ -115,21 +115,22 @@ static int build_grid(plenum_model *m)
 	while ((double)m->n * M_PI * (m->rc / cell + 1.5) * (m->rc / cell + 1.5) > 2e6 &&
 	       cell < 4.0 * m->rc)
 		cell *= 2.0;
-	/* Two empty rings of cells: a point off the grid is more than a cone
-	 * radius and a cell from every hole, and cell 0 lists none. */
-	double pad = m->rc + 2.0 * cell;
+	/* A margin of two cells beyond the cones: the grid's outermost rows and
+	 * columns list no hole, so a point clamped onto them (as the batched
+	 * lanes clamp a point off the grid) finds no candidates, as it should.
+	 * Hole sets spread far beyond a cone radius get a coarser grid rather
+	 * than an enormous one. */
+	double pad, nx, ny;
+	for (;;) {
+		pad = m->rc + 2.0 * cell;
+		nx = ceil((x1 - x0 + 2.0 * pad) / cell);
+		ny = ceil((y1 - y0 + 2.0 * pad) / cell);
+		if (nx * ny <= 4e6)
+			break;
+		cell *= 2.0;
+	}
 	x0 -= pad;
 	y0 -= pad;
-	x1 += pad;
-	y1 += pad;
-	double nx = ceil((x1 - x0) / cell), ny = ceil((y1 - y0) / cell);
-	/* Hole sets spread far beyond a cone radius get a coarser grid rather
-	 * than an enormous one. */
-	while (nx * ny > 4e6) {
-		cell *= 2.0;
-		nx = ceil((x1 - x0) / cell);
-		ny = ceil((y1 - y0) / cell);
-	}
 	m->gx0 = x0;
 	m->gy0 = y0;
 	m->ginv = 1.0 / cell;

@@ -60,9 +60,8 @@ typedef struct {
 } vgroup;
 
 typedef struct {
-	__m256d h, hh, h2, near2, w2, rc2, half, one, two, twohalf, tol, sign, zone, afloor, zero, gx0, gy0, ginv, nx, ny, z2h2, afh4;
+	__m256d h, hh, h2, near2, w2, rc2, half, one, two, twohalf, tol, sign, zone, afloor, zero, gx0, gy0, ginv, nx1, ny1, z2h2, afh4;
 	__m256i izero, ones, ione, lanebit;
-	__m256i pick;  /* the even 32-bit halves: one per 64-bit lane */
 	__m128i gnx;   /* cells per grid row, in each 32-bit lane */
 	double step;
 	const double *sentinel; /* the far record that never acts */
@@ -133,16 +132,14 @@ vcells(const vconst *c, const plenum_model *m, __m256d X, __m256d Y, const doubl
 {
 	__m256d FX = _mm256_mul_pd(_mm256_sub_pd(X, c->gx0), c->ginv);
 	__m256d FY = _mm256_mul_pd(_mm256_sub_pd(Y, c->gy0), c->ginv);
-	__m256d ING = _mm256_and_pd(
-		_mm256_and_pd(_mm256_cmp_pd(FX, c->zero, _CMP_GE_OQ), _mm256_cmp_pd(FY, c->zero, _CMP_GE_OQ)),
-		_mm256_and_pd(_mm256_cmp_pd(FX, c->nx, _CMP_LT_OQ), _mm256_cmp_pd(FY, c->ny, _CMP_LT_OQ)));
-	/* On the grid the truncations are the index's (in range of an int, as
-	 * gnx * gny is); a lane off it takes cell 0, a corner cell that lists no
-	 * hole (the grid's margin is wider than a cone radius and a cell). */
+	/* Clamped onto the grid, whose outermost cells list no hole: a point
+	 * off the grid finds no candidates, as plenum_model_cell says, and NaN
+	 * (which max turns into its second operand) lands in cell 0.  On the
+	 * grid the truncations are the index's. */
+	FX = _mm256_min_pd(_mm256_max_pd(FX, c->zero), c->nx1);
+	FY = _mm256_min_pd(_mm256_max_pd(FY, c->zero), c->ny1);
 	__m128i CELL = _mm_add_epi32(_mm_mullo_epi32(_mm256_cvttpd_epi32(FY), c->gnx),
 	                             _mm256_cvttpd_epi32(FX));
-	CELL = _mm_and_si128(CELL, _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
-	                               _mm256_castpd_si256(ING), c->pick)));
 	/* Unrolled and kept in registers: counts stored to memory and loaded
 	 * back as one vector would wait for the stores. */
 	uint32_t e0 = (uint32_t)_mm_cvtsi128_si32(CELL), e1 = (uint32_t)_mm_extract_epi32(CELL, 1);
@@ -214,8 +211,8 @@ __attribute__((target("avx2"), always_inline)) static inline void vtrip(vwork *w
 	__m256d IN = _mm256_and_pd(_mm256_cmp_pd(D2, c->rc2, _CMP_LT_OQ),
 	                           _mm256_castsi256_pd(_mm256_cmpgt_epi64(
 	                               w->CNT, _mm256_set1_epi64x((long long)i))));
-	if (!_mm256_movemask_pd(IN))
-		return;
+	/* No test for a trip with no lane inside: its square root and division
+	 * cost less than the branch mispredicted. */
 	__m256d HA = _mm256_permute2f128_pd(t0, t2, 0x31);
 	__m256i KEY = _mm256_castpd_si256(_mm256_permute2f128_pd(t1, t3, 0x31));
 	w->SIG1 = _mm256_add_epi64(w->SIG1, _mm256_and_si256(KEY, _mm256_castpd_si256(IN)));
@@ -607,8 +604,8 @@ __attribute__((target("avx2"))) static void steps_avx2(plenum_state *st, const p
 	c.gx0 = _mm256_set1_pd(m->gx0);
 	c.gy0 = _mm256_set1_pd(m->gy0);
 	c.ginv = _mm256_set1_pd(m->ginv);
-	c.nx = _mm256_set1_pd((double)m->gnx);
-	c.ny = _mm256_set1_pd((double)m->gny);
+	c.nx1 = _mm256_set1_pd(m->gnx > 0 ? (double)(m->gnx - 1) : 0.0);
+	c.ny1 = _mm256_set1_pd(m->gny > 0 ? (double)(m->gny - 1) : 0.0);
 	c.z2h2 = _mm256_set1_pd((PLENUM_APEX_ZONE * PLENUM_APEX_ZONE) * h2);
 	c.afh4 = _mm256_set1_pd(m->afloor * (h2 * h2));
 	c.izero = _mm256_setzero_si256();
@@ -623,7 +620,6 @@ __attribute__((target("avx2"))) static void steps_avx2(plenum_state *st, const p
 	c.ione = _mm256_set1_epi64x(1);
 	c.lanebit = _mm256_setr_epi64x(1, 2, 4, 8);
 	c.ones = _mm256_set1_epi64x(-1);
-	c.pick = _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6);
 	c.gnx = _mm_set1_epi32(m->gnx);
 	c.step = h;
 	c.sentinel = m->rec[m->n];
