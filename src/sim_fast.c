@@ -678,11 +678,6 @@ static long long steps_of(double t, double dt)
 	return k < 1 ? 1 : k;
 }
 
-static long long next_multiple(long long k, long long every)
-{
-	return (k / every + 1) * every;
-}
-
 int plenum_eval_run_batch_(plenum_eval_release *rel, unsigned count, uint64_t *steps,
                            const plenum_model *m, const plenum_eval_options *o,
                            plenum_eval_scratch *sc)
@@ -727,22 +722,26 @@ int plenum_eval_run_batch_(plenum_eval_release *rel, unsigned count, uint64_t *s
 		k01[r] = 0;
 		plenum_coverage_add(&sc->cov[r], a->x, a->y);
 	}
+	/* The next step count at which each sample falls, kept as running
+	 * multiples (a division per chunk of steps costs as much as a step). */
+	long long at_cov = every_cov, at_01 = every_01, at_renorm = every_renorm;
 	for (long long k = 0; k < n;) {
-		long long next = next_multiple(k, every_cov);
-		long long t = next_multiple(k, every_01);
-		next = t < next ? t : next;
-		t = next_multiple(k, every_renorm);
-		next = t < next ? t : next;
+		long long next = at_cov < at_01 ? at_cov : at_01;
+		next = at_renorm < next ? at_renorm : next;
 		next = n < next ? n : next;
 		steps_lanes(st, m, integ, dt, next - k, o->reference, acted);
 		k = next;
+		int cov = k == at_cov, s01 = k == at_01, renorm = k == at_renorm;
+		at_cov += cov ? every_cov : 0;
+		at_01 += s01 ? every_01 : 0;
+		at_renorm += renorm ? every_renorm : 0;
 		for (unsigned r = 0; r < PLENUM_EVAL_BATCH; r++) {
 			plenum_state *a = &st[2 * r], *b = &st[2 * r + 1];
-			if (k % every_cov == 0)
+			if (cov)
 				plenum_coverage_add(&sc->cov[r], a->x, a->y);
-			if (k % every_01 == 0)
+			if (s01)
 				sc->phi[r][k01[r]++] = a->x;
-			if (k % every_renorm == 0)
+			if (renorm)
 				plenum_lyapunov_renormalise(&ly[r], m, integ, a, b, (double)every_renorm * dt);
 		}
 	}
