@@ -552,6 +552,11 @@ vend(vgroup *g, const vconst *c, const plenum_model *m, const vwork *w)
 		vgroup cur = *g;
 		vslow(&cur, &n, slow, near, c, m);
 		*g = cur;
+		/* Only a step through the resolver changes the cones that cover a
+		 * lane, so only then can a lane come under a cone for the first
+		 * time (every lane starts with act covering its start). */
+		g->act = _mm256_or_si256(g->act,
+		                         _mm256_xor_si256(_mm256_cmpeq_epi64(g->sig, c->izero), c->ones));
 	} else {
 		g->x = w->X1;
 		g->y = w->Y1;
@@ -561,7 +566,6 @@ vend(vgroup *g, const vconst *c, const plenum_model *m, const vwork *w)
 		g->ay = A1Y;
 		g->md2 = w->MD2;
 	}
-	g->act = _mm256_or_si256(g->act, _mm256_xor_si256(_mm256_cmpeq_epi64(g->sig, c->izero), c->ones));
 }
 
 /* One step of two groups of four lanes, the scalar step's arithmetic lane
@@ -718,7 +722,7 @@ int plenum_eval_run_batch_(plenum_eval_release *rel, unsigned count, uint64_t *s
 			return rc;
 		plenum_lyapunov_start(&ly[r], PLENUM_J_D0, m, integ, a, b);
 		acted[2 * r] = a->sig != 0;
-		acted[2 * r + 1] = 0;
+		acted[2 * r + 1] = b->sig != 0;
 		k01[r] = 0;
 		plenum_coverage_add(&sc->cov[r], a->x, a->y);
 	}
