@@ -167,7 +167,15 @@ typedef struct {
 	__m256i SIG1, CNT;
 	const double *list[LANES];
 	uint32_t maxc;
+	int atstart; /* the lists are those of the step's start */
 } vwork;
+
+/* A step's candidate lists, handed on by value. */
+typedef struct {
+	const double *list[LANES];
+	uint32_t maxc;
+	int atstart;
+} vlists;
 
 /* A step's start: the drift, and the candidates looked up at the start so
  * that the lookup does not wait for the step's end: a list serves points
@@ -182,10 +190,13 @@ vbegin(const vgroup *g, const vconst *c, const plenum_model *m, vwork *w)
 	w->X1 = _mm256_add_pd(g->x, _mm256_mul_pd(c->h, w->VHX));
 	w->Y1 = _mm256_add_pd(g->y, _mm256_mul_pd(c->h, w->VHY));
 	w->CNT = vcells(c, m, g->x, g->y, w->list, &w->maxc);
+	w->atstart = 1;
 	__m256d MOVE2 = _mm256_mul_pd(c->h2, _mm256_add_pd(_mm256_mul_pd(w->VHX, w->VHX),
 	                                                   _mm256_mul_pd(w->VHY, w->VHY)));
-	if (_mm256_movemask_pd(_mm256_cmp_pd(MOVE2, c->near2, _CMP_NLT_UQ)))
+	if (_mm256_movemask_pd(_mm256_cmp_pd(MOVE2, c->near2, _CMP_NLT_UQ))) {
 		w->CNT = vcells(c, m, w->X1, w->Y1, w->list, &w->maxc);
+		w->atstart = 0;
+	}
 	w->SX = c->zero;
 	w->SY = c->zero;
 	w->MD2 = c->rc2;
@@ -283,7 +294,8 @@ vbracket(__m256d U, __m256d G, __m256d T, __m256d IN0, __m256d zero, __m256d *LO
  * the states are the resolver's own; a lane off the common case is left to
  * the resolver.  n holds the plain step's end.  Returns the lanes done. */
 __attribute__((target("avx2"), always_inline)) static inline int
-vcross(vgroup *g, const vgroup *n, int lanes, const vconst *c, const plenum_model *m)
+vcross(vgroup *g, const vgroup *n, vlists L, __m256i CNT, int lanes, const vconst *c,
+       const plenum_model *m)
 {
 	__m256d ACT = _mm256_castsi256_pd(_mm256_cmpgt_epi64(
 		_mm256_and_si256(_mm256_set1_epi64x(lanes), c->lanebit), c->izero));
@@ -294,9 +306,13 @@ vcross(vgroup *g, const vgroup *n, int lanes, const vconst *c, const plenum_mode
 	                                       c->near2, _CMP_LT_OQ));
 	if (!_mm256_movemask_pd(ACT))
 		return 0;
+	/* The start's lists, as the step looked them up. */
 	const double *list[LANES];
-	uint32_t maxc;
-	__m256i CNT = vcells(c, m, g->x, g->y, list, &maxc);
+	uint32_t maxc = L.maxc;
+	for (int l = 0; l < LANES; l++)
+		list[l] = L.list[l];
+	if (!L.atstart)
+		CNT = vcells(c, m, g->x, g->y, list, &maxc);
 	/* The candidates whose cover differs between the ends: exactly one. */
 	__m256d JHX = c->zero, JHY = c->zero, JG0 = c->one, JG1 = c->one, IN0 = c->zero;
 	__m256i NCH = c->izero;
@@ -481,12 +497,12 @@ vcross(vgroup *g, const vgroup *n, int lanes, const vconst *c, const plenum_mode
 /* Redoes the lanes of slow (a bit mask) that crossed a boundary or neared
  * an apex (those of near), by vcross or the resolver; the others take the
  * plain step's end n. */
-__attribute__((target("avx2"), noinline)) static void vslow(vgroup *g, const vgroup *n, int slow,
-                                                            int near, const vconst *c,
-                                                            const plenum_model *m)
+__attribute__((target("avx2"), noinline)) static void vslow(vgroup *g, const vgroup *n, vlists L,
+                                                            __m256i CNT, int slow, int near,
+                                                            const vconst *c, const plenum_model *m)
 {
 	vgroup cur = *g;
-	int done = vcross(&cur, n, slow & ~near, c, m);
+	int done = vcross(&cur, n, L, CNT, slow & ~near, c, m);
 	int rest = slow & ~done;
 	if (rest) {
 		plenum_state before[LANES] = {{0}}, after[LANES] = {{0}};
@@ -550,7 +566,8 @@ vend(vgroup *g, const vconst *c, const plenum_model *m, const vwork *w)
 		n.sig = w->SIG1;
 		/* Through a copy, so that the group itself stays in registers. */
 		vgroup cur = *g;
-		vslow(&cur, &n, slow, near, c, m);
+		vlists L = {{w->list[0], w->list[1], w->list[2], w->list[3]}, w->maxc, w->atstart};
+		vslow(&cur, &n, L, w->CNT, slow, near, c, m);
 		*g = cur;
 		/* Only a step through the resolver changes the cones that cover a
 		 * lane, so only then can a lane come under a cone for the first
