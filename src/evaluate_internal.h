@@ -3,6 +3,7 @@
 #ifndef PLENUM_EVALUATE_INTERNAL_H
 #define PLENUM_EVALUATE_INTERNAL_H
 
+#include "metrics_internal.h"
 #include "plenum/evaluate.h"
 #include "plenum/metrics.h"
 
@@ -21,6 +22,7 @@
 #define PLENUM_EVAL_BATCH 4
 
 typedef struct {
+	plenum_zero_one_table_ zot;
 	plenum_coverage cov[PLENUM_EVAL_BATCH];
 	double *phi[PLENUM_EVAL_BATCH];
 	size_t phicap[PLENUM_EVAL_BATCH];

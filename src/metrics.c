@@ -6,6 +6,7 @@
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+#include "metrics_internal.h"
 #include "model_internal.h"
 #include "plenum/common.h"
 #include "plenum/metrics.h"
@@ -187,12 +188,50 @@ static double correlation(const double *a, const double *b, size_t n)
 	return sab / sqrt(saa * sbb);
 }
 
-double plenum_zero_one_test(const double *phi, size_t n, size_t ncs)
+int plenum_zero_one_table_build_(plenum_zero_one_table_ *t, size_t n, size_t ncs)
 {
-	if (n < 20)
-		return 0.0;
 	if (ncs == 0)
 		ncs = 16;
+	if (t->cs && t->n == n && t->ncs == ncs)
+		return 0;
+	plenum_zero_one_table_free_(t);
+	size_t cells = n * ncs;
+	t->c = malloc(ncs * sizeof *t->c);
+	t->cs = malloc((cells ? cells : 1) * sizeof *t->cs);
+	t->sn = malloc((cells ? cells : 1) * sizeof *t->sn);
+	if (!t->c || !t->cs || !t->sn) {
+		plenum_zero_one_table_free_(t);
+		return plenum_error(PLENUM_ENOMEM, "out of memory");
+	}
+	t->n = n;
+	t->ncs = ncs;
+	plenum_rng rng;
+	plenum_rng_seed(&rng, 0x01234567u);
+	for (size_t ic = 0; ic < ncs; ic++) {
+		double c = M_PI / 5.0 + plenum_rng_uniform(&rng) * (3.0 * M_PI / 5.0);
+		t->c[ic] = c;
+		for (size_t j = 0; j < n; j++) {
+			double a = (double)(j + 1) * c;
+			t->cs[ic * n + j] = cos(a);
+			t->sn[ic * n + j] = sin(a);
+		}
+	}
+	return 0;
+}
+
+void plenum_zero_one_table_free_(plenum_zero_one_table_ *t)
+{
+	free(t->c);
+	free(t->cs);
+	free(t->sn);
+	memset(t, 0, sizeof *t);
+}
+
+double plenum_zero_one_test_with_(const double *phi, size_t n, const plenum_zero_one_table_ *t)
+{
+	if (n < 20 || t->n != n)
+		return 0.0;
+	size_t ncs = t->ncs;
 	size_t ncut = n / 10;
 	double *p = malloc((n + 1) * sizeof *p), *q = malloc((n + 1) * sizeof *q);
 	double *dn = malloc(ncut * sizeof *dn), *lag = malloc(ncut * sizeof *lag);
@@ -209,17 +248,15 @@ double plenum_zero_one_test(const double *phi, size_t n, size_t ncs)
 		var += (phi[j] - mean) * (phi[j] - mean);
 	if (!(var > 0.0))
 		goto done;
-	plenum_rng rng;
-	plenum_rng_seed(&rng, 0x01234567u);
 	for (size_t k = 1; k <= ncut; k++)
 		lag[k - 1] = (double)k;
 	for (size_t ic = 0; ic < ncs; ic++) {
-		double c = M_PI / 5.0 + plenum_rng_uniform(&rng) * (3.0 * M_PI / 5.0);
+		double c = t->c[ic];
+		const double *cs = t->cs + ic * n, *sn = t->sn + ic * n;
 		p[0] = q[0] = 0.0;
 		for (size_t j = 0; j < n; j++) {
-			double a = (double)(j + 1) * c;
-			p[j + 1] = p[j] + phi[j] * cos(a);
-			q[j + 1] = q[j] + phi[j] * sin(a);
+			p[j + 1] = p[j] + phi[j] * cs[j];
+			q[j + 1] = q[j] + phi[j] * sn[j];
 		}
 		for (size_t k = 1; k <= ncut; k++) {
 			double s = 0.0;
@@ -243,6 +280,18 @@ done:
 	free(lag);
 	free(kc);
 	return result;
+}
+
+double plenum_zero_one_test(const double *phi, size_t n, size_t ncs)
+{
+	if (n < 20)
+		return 0.0;
+	plenum_zero_one_table_ t = {0};
+	double k = 0.0;
+	if (plenum_zero_one_table_build_(&t, n, ncs) == 0)
+		k = plenum_zero_one_test_with_(phi, n, &t);
+	plenum_zero_one_table_free_(&t);
+	return k;
 }
 
 /* ---- free swing ---- */

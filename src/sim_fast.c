@@ -28,6 +28,7 @@ void plenum_eval_scratch_init(plenum_eval_scratch *sc)
 
 void plenum_eval_scratch_free(plenum_eval_scratch *sc)
 {
+	plenum_zero_one_table_free_(&sc->zot);
 	for (int i = 0; i < PLENUM_EVAL_BATCH; i++) {
 		plenum_coverage_free(&sc->cov[i]);
 		free(sc->phi[i]);
@@ -766,12 +767,17 @@ int plenum_eval_run_batch_(plenum_eval_release *rel, unsigned count, uint64_t *s
 				plenum_lyapunov_renormalise(&ly[r], m, integ, a, b, (double)every_renorm * dt);
 		}
 	}
+	if (k01[0] >= 20) {
+		int rc = plenum_zero_one_table_build_(&sc->zot, k01[0], 0);
+		if (rc < 0)
+			return rc;
+	}
 	for (unsigned r = 0; r < count; r++) {
 		plenum_eval_release *x = &rel[r];
 		x->coverage = plenum_coverage_fraction(&sc->cov[r]);
 		x->entropy = plenum_coverage_entropy(&sc->cov[r]);
 		x->lyapunov = plenum_lyapunov_exponent(&ly[r]);
-		x->zero_one = plenum_zero_one_test(sc->phi[r], k01[r], 0);
+		x->zero_one = plenum_zero_one_test_with_(sc->phi[r], k01[r], &sc->zot);
 		x->free_swing = !acted[2 * r];
 		plenum_eval_finish_release_(x);
 		steps[r] = 2u * (uint64_t)n;
