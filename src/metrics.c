@@ -56,16 +56,7 @@ int plenum_coverage_reset(plenum_coverage *c, double radius, double cell)
 
 void plenum_coverage_add(plenum_coverage *c, double x, double y)
 {
-	double half = 0.5 * c->side * c->cell;
-	double fx = (x + half) / c->cell, fy = (y + half) / c->cell;
-	if (!(fx >= 0.0 && fy >= 0.0 && fx < c->side && fy < c->side))
-		return;
-	size_t k = (size_t)fy * (size_t)c->side + (size_t)fx;
-	if (!c->inside[k])
-		return;
-	if (c->counts[k]++ == 0)
-		c->visited++;
-	c->samples++;
+	plenum_coverage_add_(c, x, y);
 }
 
 double plenum_coverage_fraction(const plenum_coverage *c)

@@ -760,7 +760,7 @@ int plenum_eval_run_batch_(plenum_eval_release *rel, unsigned count, uint64_t *s
 		for (unsigned r = 0; r < PLENUM_EVAL_BATCH; r++) {
 			plenum_state *a = &st[2 * r], *b = &st[2 * r + 1];
 			if (cov)
-				plenum_coverage_add(&sc->cov[r], a->x, a->y);
+				plenum_coverage_add_(&sc->cov[r], a->x, a->y);
 			if (s01)
 				sc->phi[r][k01[r]++] = a->x;
 			if (renorm)
