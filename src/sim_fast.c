@@ -587,8 +587,8 @@ vend(vgroup *g, const vconst *c, const plenum_model *m, const vwork *w)
 }
 
 /* One step of two groups of four lanes, the scalar step's arithmetic lane
- * by lane.  The groups go through each phase together, so that one group's
- * square roots and divisions run while the other's wait on theirs. */
+ * by lane.  The groups' lookups come first, so that one group's square
+ * roots and divisions can run while the other's candidates load. */
 __attribute__((target("avx2"), always_inline)) static inline void vstep2(vgroup *a, vgroup *b,
                                                                          const vconst *c,
                                                                          const plenum_model *m)
@@ -596,14 +596,12 @@ __attribute__((target("avx2"), always_inline)) static inline void vstep2(vgroup 
 	vwork wa, wb;
 	vbegin(a, c, m, &wa);
 	vbegin(b, c, m, &wb);
-	uint32_t both = wa.maxc < wb.maxc ? wa.maxc : wb.maxc, i;
-	for (i = 0; i < both; i++) {
+	/* One group's candidates, then the other's: the out-of-order core
+	 * overlaps the two chains all the same, and a group's sums stay in
+	 * registers (both groups' at once do not fit in sixteen). */
+	for (uint32_t i = 0; i < wa.maxc; i++)
 		vtrip(&wa, c, i);
-		vtrip(&wb, c, i);
-	}
-	for (i = both; i < wa.maxc; i++)
-		vtrip(&wa, c, i);
-	for (i = both; i < wb.maxc; i++)
+	for (uint32_t i = 0; i < wb.maxc; i++)
 		vtrip(&wb, c, i);
 	vend(a, c, m, &wa);
 	vend(b, c, m, &wb);
