@@ -204,7 +204,8 @@ vbegin(const vgroup *g, const vconst *c, const plenum_model *m, vwork *w)
 	w->SIG1 = c->izero;
 }
 
-/* Candidate i of every lane: the scalar sum's next term. */
+/* Candidate i of every lane, the trips taken in order from 0: the scalar
+ * sum's next term.  w->CNT counts down the candidates each lane has left. */
 __attribute__((target("avx2"), always_inline)) static inline void vtrip(vwork *w, const vconst *c,
                                                                         uint32_t i)
 {
@@ -221,8 +222,8 @@ __attribute__((target("avx2"), always_inline)) static inline void vtrip(vwork *w
 	__m256d D2 = _mm256_add_pd(_mm256_mul_pd(DX, DX), _mm256_mul_pd(DY, DY));
 	/* A lane past its own list reads another cell's record: not its. */
 	__m256d IN = _mm256_and_pd(_mm256_cmp_pd(D2, c->rc2, _CMP_LT_OQ),
-	                           _mm256_castsi256_pd(_mm256_cmpgt_epi64(
-	                               w->CNT, _mm256_set1_epi64x((long long)i))));
+	                           _mm256_castsi256_pd(_mm256_cmpgt_epi64(w->CNT, c->izero)));
+	w->CNT = _mm256_sub_epi64(w->CNT, c->ione);
 	/* No test for a trip with no lane inside: its square root and division
 	 * cost less than the branch mispredicted. */
 	__m256d HA = _mm256_permute2f128_pd(t0, t2, 0x31);
@@ -568,7 +569,9 @@ vend(vgroup *g, const vconst *c, const plenum_model *m, const vwork *w)
 		/* Through a copy, so that the group itself stays in registers. */
 		vgroup cur = *g;
 		vlists L = {{w->list[0], w->list[1], w->list[2], w->list[3]}, w->maxc, w->atstart};
-		vslow(&cur, &n, L, w->CNT, slow, near, c, m);
+		/* The trips counted CNT down by maxc. */
+		__m256i CNT = _mm256_add_epi64(w->CNT, _mm256_set1_epi64x((long long)w->maxc));
+		vslow(&cur, &n, L, CNT, slow, near, c, m);
 		*g = cur;
 		/* Only a step through the resolver changes the cones that cover a
 		 * lane, so only then can a lane come under a cone for the first
