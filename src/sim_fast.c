@@ -145,9 +145,15 @@ vcells(const vconst *c, const plenum_model *m, __m256d X, __m256d Y, const doubl
 	 * back as one vector would wait for the stores. */
 	uint32_t e0 = (uint32_t)_mm_cvtsi128_si32(CELL), e1 = (uint32_t)_mm_extract_epi32(CELL, 1);
 	uint32_t e2 = (uint32_t)_mm_extract_epi32(CELL, 2), e3 = (uint32_t)_mm_extract_epi32(CELL, 3);
-	uint32_t k0 = m->cstart[e0], k1 = m->cstart[e1], k2 = m->cstart[e2], k3 = m->cstart[e3];
-	uint32_t n0 = m->cstart[e0 + 1] - k0, n1 = m->cstart[e1 + 1] - k1;
-	uint32_t n2 = m->cstart[e2 + 1] - k2, n3 = m->cstart[e3 + 1] - k3;
+	/* A cell's start and the next cell's, in one load. */
+	uint64_t b0, b1, b2, b3;
+	memcpy(&b0, m->cstart + e0, sizeof b0);
+	memcpy(&b1, m->cstart + e1, sizeof b1);
+	memcpy(&b2, m->cstart + e2, sizeof b2);
+	memcpy(&b3, m->cstart + e3, sizeof b3);
+	uint32_t k0 = (uint32_t)b0, k1 = (uint32_t)b1, k2 = (uint32_t)b2, k3 = (uint32_t)b3;
+	uint32_t n0 = (uint32_t)(b0 >> 32) - k0, n1 = (uint32_t)(b1 >> 32) - k1;
+	uint32_t n2 = (uint32_t)(b2 >> 32) - k2, n3 = (uint32_t)(b3 >> 32) - k3;
 	list[0] = m->crec[k0];
 	list[1] = m->crec[k1];
 	list[2] = m->crec[k2];
