@@ -145,7 +145,7 @@ vcells(const vconst *c, const plenum_model *m, __m256d X, __m256d Y, const doubl
 	 * back as one vector would wait for the stores. */
 	uint32_t e0 = (uint32_t)_mm_cvtsi128_si32(CELL), e1 = (uint32_t)_mm_extract_epi32(CELL, 1);
 	uint32_t e2 = (uint32_t)_mm_extract_epi32(CELL, 2), e3 = (uint32_t)_mm_extract_epi32(CELL, 3);
-	/* A cell's start and the next cell's, in one load. */
+	/* A cell's start and the next cell's, in one (little-endian) load. */
 	uint64_t b0, b1, b2, b3;
 	memcpy(&b0, m->cstart + e0, sizeof b0);
 	memcpy(&b1, m->cstart + e1, sizeof b1);
