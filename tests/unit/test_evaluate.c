@@ -2,6 +2,8 @@
  * evaluate.h, docs/objective.md): bit-identical across thread counts, the
  * two integration paths and any order of holes; J below 0.05 and nothing
  * chaotic without holes; designs/default.xml chaotic; the release sets;
+ * the batched lanes' special paths release by release against the scalar
+ * reference;
  * and, over 50 seeded random 20-hole designs, the stability of J's ranking
  * (Spearman >= 0.8 against another release seed at twice the duration)
  * and its convergence in dt (mean J moves < 2 % when dt halves). */
@@ -73,6 +75,70 @@ static void test_determinism(void)
 	CHECK_EQ_INT(r1.steps, 2ull * 13 * 15000);
 	CHECK(r1.objective >= 0 && r1.objective <= 1);
 	plenum_design_free(&d);
+}
+
+/* Every release of the batched lanes against the scalar reference, bit for
+ * bit (the releases, not only their means). */
+static void lanes_match(const plenum_design *d, double dt, unsigned releases, double duration,
+                        const char *what)
+{
+	plenum_eval_options o = PLENUM_EVAL_OPTIONS_INIT;
+	o.releases = releases;
+	o.duration = duration;
+	o.dt = dt;
+	o.threads = 1;
+	plenum_eval_result a, b;
+	plenum_eval_release *pa = calloc(releases, sizeof *pa), *pb = calloc(releases, sizeof *pb);
+	CHECK(pa && pb);
+	if (pa && pb) {
+		CHECK_EQ_INT(plenum_evaluate_releases(&a, pa, d, &o), 0);
+		o.reference = 1;
+		CHECK_EQ_INT(plenum_evaluate_releases(&b, pb, d, &o), 0);
+		unsigned differ = 0;
+		for (unsigned k = 0; k < releases; k++)
+			differ += memcmp(&pa[k], &pb[k], sizeof pa[k]) != 0;
+		CHECK_MSG(same(&a, &b) && differ == 0, "%s: %u of %u releases differ (J %.17g and %.17g)",
+		          what, differ, releases, a.objective, b.objective);
+		CHECK_MSG(a.free_swing_fraction < 1.0, "%s: no release came under a cone", what);
+	}
+	free(pa);
+	free(pb);
+}
+
+/* The batched lanes' special paths against the reference: crossings located
+ * in the lanes; steps longer than half a grid cell (dt 3 ms), for which the
+ * candidates are looked up at the step's end; many overlapping cones (long
+ * candidate lists); a small cluster of holes that the tip keeps leaving
+ * (lanes off the grid); holes far apart (a coarsened grid); near-apex
+ * steps, which every design has. */
+static void test_lanes_special_paths(void)
+{
+	plenum_design d, dense, cluster, far;
+	if (load(&d, "designs/default.xml"))
+		return;
+	lanes_match(&d, 1e-3, 16, 20, "default.xml at 1 ms");
+	lanes_match(&d, 3e-3, 16, 20, "default.xml at 3 ms");
+	lanes_match(&d, 0.5e-3, 8, 20, "default.xml at 0.5 ms");
+	plenum_design_copy(&dense, &d);
+	dense.min_spacing = 0.004;
+	plenum_rng rng;
+	plenum_rng_seed(&rng, 7);
+	CHECK_EQ_INT(plenum_random_layout(&dense, 60, &rng, 0, NULL), 0);
+	lanes_match(&dense, 1e-3, 16, 20, "60 holes 4 mm apart");
+	plenum_design_copy(&cluster, &d);
+	cluster.nholes = 0;
+	CHECK_EQ_INT(plenum_design_add_hole(&cluster, 1, 0.0, 0.0, 28), 0);
+	CHECK_EQ_INT(plenum_design_add_hole(&cluster, 2, 0.011, 0.0, 30), 0);
+	CHECK_EQ_INT(plenum_design_add_hole(&cluster, 3, 0.0, 0.012, 33), 0);
+	lanes_match(&cluster, 1e-3, 16, 20, "three holes at the centre");
+	plenum_design_copy(&far, &cluster);
+	CHECK_EQ_INT(plenum_design_add_hole(&far, 4, 1.5, 1.5, 25), 0);
+	CHECK_EQ_INT(plenum_design_add_hole(&far, 5, -1.5, -1.5, 25), 0);
+	lanes_match(&far, 1e-3, 8, 20, "holes 4 m apart");
+	plenum_design_free(&d);
+	plenum_design_free(&dense);
+	plenum_design_free(&cluster);
+	plenum_design_free(&far);
 }
 
 /* Reversed, rotated or shuffled, the holes give the same metrics. */
@@ -236,6 +302,7 @@ int main(void)
 {
 	RUN(test_release_points);
 	RUN(test_determinism);
+	RUN(test_lanes_special_paths);
 	RUN(test_hole_order);
 	RUN(test_no_holes);
 	RUN(test_default_design);
