@@ -36,6 +36,60 @@ void plenum_eval_scratch_free(plenum_eval_scratch *sc)
 	memset(sc, 0, sizeof *sc);
 }
 
+/* ---- a batch's schedule ---- */
+
+/* A batch of releases in its lanes, and the samples it takes between
+ * chunks of steps: the coverage grid's point every PLENUM_J_SAMPLE, the 0-1
+ * test's every PLENUM_J_SAMPLE_01, a Benettin renormalisation every
+ * PLENUM_J_RENORM.  The next step count at which each falls is kept as a
+ * running multiple (a division per chunk costs as much as a step). */
+typedef struct {
+	plenum_state *st;
+	int *acted;
+	plenum_eval_scratch *sc;
+	plenum_lyapunov *ly;
+	size_t *k01;
+	const plenum_model *m;
+	const plenum_integrator *integ;
+	double dt;
+	long long n, every_cov, every_01, every_renorm;
+	long long at_cov, at_01, at_renorm;
+} batch_plan;
+
+/* The step count at which the chunk from k ends. */
+static long long plan_next(const batch_plan *p)
+{
+	long long next = p->at_cov < p->at_01 ? p->at_cov : p->at_01;
+	next = p->at_renorm < next ? p->at_renorm : next;
+	return p->n < next ? p->n : next;
+}
+
+/* Does the chunk ending at k need whole states (a sample beyond the
+ * releases' positions)? */
+static int plan_whole(const batch_plan *p, long long k)
+{
+	return k == p->at_renorm;
+}
+
+/* The samples due at step count k, taken from the lanes' states. */
+static void plan_sample(batch_plan *p, long long k)
+{
+	int cov = k == p->at_cov, s01 = k == p->at_01, renorm = k == p->at_renorm;
+	p->at_cov += cov ? p->every_cov : 0;
+	p->at_01 += s01 ? p->every_01 : 0;
+	p->at_renorm += renorm ? p->every_renorm : 0;
+	for (unsigned r = 0; r < PLENUM_EVAL_BATCH; r++) {
+		plenum_state *a = &p->st[2 * r], *b = &p->st[2 * r + 1];
+		if (cov)
+			plenum_coverage_add_(&p->sc->cov[r], a->x, a->y);
+		if (s01)
+			p->sc->phi[r][p->k01[r]++] = a->x;
+		if (renorm)
+			plenum_lyapunov_renormalise(&p->ly[r], p->m, p->integ, a, b,
+			                            (double)p->every_renorm * p->dt);
+	}
+}
+
 /* ---- the lanes ---- */
 
 /* n plain steps of every lane, one lane after another. */
@@ -616,49 +670,89 @@ __attribute__((target("avx2"), always_inline)) static inline void vstep2(vgroup 
 	vend(b, c, m, &wb);
 }
 
-/* n steps of eight lanes, two groups of four interleaved so that one
- * group's long chain of dependent operations hides the other's. */
-__attribute__((target("avx2"))) static void steps_avx2(plenum_state *st, const plenum_model *m,
-                                                       double h, long long n, int *acted)
+/* The constants of the lanes' steps of length h. */
+__attribute__((target("avx2"))) static void vconst_init(vconst *c, const plenum_model *m, double h)
 {
 	double h2 = h * h;
+	c->h = _mm256_set1_pd(h);
+	c->hh = _mm256_set1_pd(0.5 * h);
+	c->h2 = _mm256_set1_pd(h2);
+	c->near2 = _mm256_set1_pd(m->gnear2);
+	c->w2 = _mm256_set1_pd(m->w2);
+	c->rc2 = _mm256_set1_pd(m->rc2);
+	c->zero = _mm256_setzero_pd();
+	c->gx0 = _mm256_set1_pd(m->gx0);
+	c->gy0 = _mm256_set1_pd(m->gy0);
+	c->ginv = _mm256_set1_pd(m->ginv);
+	c->nx1 = _mm256_set1_pd(m->gnx > 0 ? (double)(m->gnx - 1) : 0.0);
+	c->ny1 = _mm256_set1_pd(m->gny > 0 ? (double)(m->gny - 1) : 0.0);
+	c->z2h2 = _mm256_set1_pd((PLENUM_APEX_ZONE * PLENUM_APEX_ZONE) * h2);
+	c->afh4 = _mm256_set1_pd(m->afloor * (h2 * h2));
+	c->izero = _mm256_setzero_si256();
+	c->half = _mm256_set1_pd(0.5);
+	c->one = _mm256_set1_pd(1.0);
+	c->two = _mm256_set1_pd(2.0);
+	c->twohalf = _mm256_set1_pd(2.5);
+	c->tol = _mm256_set1_pd(h * 1e-12);
+	c->sign = _mm256_set1_pd(-0.0);
+	c->zone = _mm256_set1_pd(PLENUM_APEX_ZONE * PLENUM_APEX_ZONE);
+	c->afloor = _mm256_set1_pd(m->afloor);
+	c->ione = _mm256_set1_epi64x(1);
+	c->lanebit = _mm256_setr_epi64x(1, 2, 4, 8);
+	c->ones = _mm256_set1_epi64x(-1);
+	c->gnx = _mm_set1_epi32(m->gnx);
+	c->step = h;
+	c->sentinel = m->rec[m->n];
+}
+
+/* The whole batch of plan p in the lanes, which stay in registers from one
+ * chunk to the next: after a chunk the releases' positions go to the
+ * states for the samplers, the whole states only when a renormalisation
+ * needs them (and come back after it).  The same states as steps_lanes
+ * gives chunk by chunk. */
+__attribute__((target("avx2"))) static void batch_avx2(batch_plan *p)
+{
+	const plenum_model *m = p->m;
+	plenum_state *st = p->st;
+	double h = p->dt;
 	vconst c;
-	c.h = _mm256_set1_pd(h);
-	c.hh = _mm256_set1_pd(0.5 * h);
-	c.h2 = _mm256_set1_pd(h2);
-	c.near2 = _mm256_set1_pd(m->gnear2);
-	c.w2 = _mm256_set1_pd(m->w2);
-	c.rc2 = _mm256_set1_pd(m->rc2);
-	c.zero = _mm256_setzero_pd();
-	c.gx0 = _mm256_set1_pd(m->gx0);
-	c.gy0 = _mm256_set1_pd(m->gy0);
-	c.ginv = _mm256_set1_pd(m->ginv);
-	c.nx1 = _mm256_set1_pd(m->gnx > 0 ? (double)(m->gnx - 1) : 0.0);
-	c.ny1 = _mm256_set1_pd(m->gny > 0 ? (double)(m->gny - 1) : 0.0);
-	c.z2h2 = _mm256_set1_pd((PLENUM_APEX_ZONE * PLENUM_APEX_ZONE) * h2);
-	c.afh4 = _mm256_set1_pd(m->afloor * (h2 * h2));
-	c.izero = _mm256_setzero_si256();
-	c.half = _mm256_set1_pd(0.5);
-	c.one = _mm256_set1_pd(1.0);
-	c.two = _mm256_set1_pd(2.0);
-	c.twohalf = _mm256_set1_pd(2.5);
-	c.tol = _mm256_set1_pd(h * 1e-12);
-	c.sign = _mm256_set1_pd(-0.0);
-	c.zone = _mm256_set1_pd(PLENUM_APEX_ZONE * PLENUM_APEX_ZONE);
-	c.afloor = _mm256_set1_pd(m->afloor);
-	c.ione = _mm256_set1_epi64x(1);
-	c.lanebit = _mm256_setr_epi64x(1, 2, 4, 8);
-	c.ones = _mm256_set1_epi64x(-1);
-	c.gnx = _mm_set1_epi32(m->gnx);
-	c.step = h;
-	c.sentinel = m->rec[m->n];
+	vconst_init(&c, m, h);
 	vgroup a, b;
-	vload(&a, st, acted);
-	vload(&b, st + LANES, acted + LANES);
-	for (long long k = 0; k < n; k++)
-		vstep2(&a, &b, &c, m);
-	vstore(&a, st, acted, (double)n * h);
-	vstore(&b, st + LANES, acted + LANES, (double)n * h);
+	vload(&a, st, p->acted);
+	vload(&b, st + LANES, p->acted + LANES);
+	for (long long k = 0; k < p->n;) {
+		long long next = plan_next(p);
+		for (long long j = k; j < next; j++)
+			vstep2(&a, &b, &c, m);
+		double elapsed = (double)(next - k) * h;
+		k = next;
+		for (int l = 0; l < ALL_LANES; l++)
+			st[l].t += elapsed;
+		int whole = plan_whole(p, k);
+		if (whole) {
+			vstore(&a, st, p->acted, 0.0);
+			vstore(&b, st + LANES, p->acted + LANES, 0.0);
+		} else {
+			double xy[4][LANES];
+			_mm256_storeu_pd(xy[0], a.x);
+			_mm256_storeu_pd(xy[1], a.y);
+			_mm256_storeu_pd(xy[2], b.x);
+			_mm256_storeu_pd(xy[3], b.y);
+			for (int l = 0; l < LANES; l++) {
+				st[l].x = xy[0][l];
+				st[l].y = xy[1][l];
+				st[LANES + l].x = xy[2][l];
+				st[LANES + l].y = xy[3][l];
+			}
+		}
+		plan_sample(p, k);
+		if (whole) {
+			vload(&a, st, p->acted);
+			vload(&b, st + LANES, p->acted + LANES);
+		}
+	}
+	vstore(&a, st, p->acted, 0.0);
+	vstore(&b, st + LANES, p->acted + LANES, 0.0);
 }
 
 static int avx2_present;
@@ -677,8 +771,9 @@ static int have_avx2(void)
 }
 #endif
 
-/* n steps of the four lanes by the fastest path the model and machine
- * allow; every path gives the same states. */
+/* n steps of every lane, one after another: the paper's scheme, or the
+ * physical model's Verlet step through the grid or (reference) over every
+ * hole; batch_avx2 gives the same states. */
 static void steps_lanes(plenum_state *st, const plenum_model *m, const plenum_integrator *integ,
                         double h, long long n, int reference, int *acted)
 {
@@ -690,12 +785,6 @@ static void steps_lanes(plenum_state *st, const plenum_model *m, const plenum_in
 			}
 		return;
 	}
-#ifdef HAVE_AVX2_PATH
-	if (!reference && m->gamma == 0.0 && have_avx2()) {
-		steps_avx2(st, m, h, n, acted);
-		return;
-	}
-#endif
 	steps_scalar(st, m, h, n, reference, acted);
 }
 
@@ -751,29 +840,20 @@ int plenum_eval_run_batch_(plenum_eval_release *rel, unsigned count, uint64_t *s
 		k01[r] = 0;
 		plenum_coverage_add(&sc->cov[r], a->x, a->y);
 	}
-	/* The next step count at which each sample falls, kept as running
-	 * multiples (a division per chunk of steps costs as much as a step). */
-	long long at_cov = every_cov, at_01 = every_01, at_renorm = every_renorm;
-	for (long long k = 0; k < n;) {
-		long long next = at_cov < at_01 ? at_cov : at_01;
-		next = at_renorm < next ? at_renorm : next;
-		next = n < next ? n : next;
-		steps_lanes(st, m, integ, dt, next - k, o->reference, acted);
-		k = next;
-		int cov = k == at_cov, s01 = k == at_01, renorm = k == at_renorm;
-		at_cov += cov ? every_cov : 0;
-		at_01 += s01 ? every_01 : 0;
-		at_renorm += renorm ? every_renorm : 0;
-		for (unsigned r = 0; r < PLENUM_EVAL_BATCH; r++) {
-			plenum_state *a = &st[2 * r], *b = &st[2 * r + 1];
-			if (cov)
-				plenum_coverage_add_(&sc->cov[r], a->x, a->y);
-			if (s01)
-				sc->phi[r][k01[r]++] = a->x;
-			if (renorm)
-				plenum_lyapunov_renormalise(&ly[r], m, integ, a, b, (double)every_renorm * dt);
+	batch_plan plan = {st,       acted,     sc,           ly,       k01,      m,
+	                   integ,    dt,        n,            every_cov, every_01, every_renorm,
+	                   every_cov, every_01, every_renorm};
+#ifdef HAVE_AVX2_PATH
+	if (m->kind == PLENUM_MODEL_PHYSICAL && !o->reference && m->gamma == 0.0 && have_avx2())
+		batch_avx2(&plan);
+	else
+#endif
+		for (long long k = 0; k < n;) {
+			long long next = plan_next(&plan);
+			steps_lanes(st, m, integ, dt, next - k, o->reference, acted);
+			k = next;
+			plan_sample(&plan, k);
 		}
-	}
 	if (k01[0] >= 20) {
 		int rc = plenum_zero_one_table_build_(&sc->zot, k01[0], 0);
 		if (rc < 0)
