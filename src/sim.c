@@ -104,10 +104,12 @@ static inline double boundary(const plenum_model *m, size_t j, const plenum_stat
 
 /* The time in (0, h] at which hole j's cone boundary is crossed, the
  * returned time lying on the far side; g0 and g1 are g(0) and g(h), which
- * the caller has (the squared distances at the step's ends less rc^2).  Newton's method kept inside a
- * bracket that starts as [0, h], then a probe either side of its answer;
- * should that not close the bracket, regula falsi with the Illinois
- * modification finishes. */
+ * the caller has (the squared distances at the step's ends less rc^2).
+ * Newton's method kept inside a bracket that starts as [0, h] (an iterate
+ * with g exactly 0 is the root: it ends the iteration), then a probe either
+ * side of its answer; should that not close the bracket, regula falsi with
+ * the Illinois modification finishes.  The batched lanes repeat these
+ * operations in this order (src/sim_fast.c, vcross). */
 static double crossing_time(const plenum_model *m, size_t j, const plenum_state *s, double ax,
                             double ay, double h, int in0, double g0, double g1)
 {
