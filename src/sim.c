@@ -202,7 +202,10 @@ typedef struct {
 #define MAX_CROSSINGS 64 /* crossings located in one piece, beyond that plain steps */
 
 /* Integrates one piece of length h: splits it near an apex, else steps to
- * each boundary crossing in turn. */
+ * each boundary crossing in turn.  The batched lanes repeat its common case
+ * (one crossing, no apex) operation for operation (src/sim_fast.c, vcross):
+ * a change here must be made there too, and tests/unit/test_evaluate.c
+ * compares the two release by release. */
 static void piece(resolver *r, plenum_state *s, double h, int depth, const plenum_step_end_ *e)
 {
 	const plenum_model *m = r->m;
