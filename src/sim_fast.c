@@ -2,9 +2,11 @@
  * shadows, integrated four trajectories at a time in SIMD lanes (AVX2 where
  * the processor has it) through the per-cell candidate lists, or for
  * reference through the plain scalar loop over all holes.  Every lane does
- * the scalar step's operations in the scalar step's order, and a lane whose
- * step crosses a cone boundary or nears an apex is redone by the scalar
- * resolver, so all paths give bit-identical trajectories. */
+ * the scalar step's operations in the scalar step's order; a step that
+ * crosses one cone boundary away from any apex is located in the lanes
+ * with the scalar resolver's operations, and any other step that crosses a
+ * boundary or nears an apex is redone by the resolver itself, so all paths
+ * give bit-identical trajectories. */
 #include <math.h>
 #include <pthread.h>
 #include <stddef.h>
@@ -114,12 +116,15 @@ typedef struct {
 	__m256i sig, act;
 } vgroup;
 
+/* Every lane's copy of the constants of a step of length step. */
 typedef struct {
-	__m256d h, hh, h2, near2, w2, rc2, half, one, two, twohalf, tol, sign, zone, afloor, zero, gx0, gy0, ginv, nx1, ny1, z2h2, afh4;
+	__m256d h, hh, h2, w2, rc2, zero, half, one, two, twohalf, sign;
+	__m256d gx0, gy0, ginv, nx1, ny1, near2; /* the grid */
+	__m256d z2h2, afh4, zone, afloor;        /* the apex zone */
+	__m256d tol;                             /* the crossing locator's */
 	__m256i izero, ones, ione, lanebit;
-	__m128i gnx;   /* cells per grid row, in each 32-bit lane */
+	__m128i gnx; /* cells per grid row, in each 32-bit lane */
 	double step;
-	const double *sentinel; /* the far record that never acts */
 } vconst;
 
 /* Four rows of four doubles transposed: r[k] gets element k of each row. */
@@ -328,9 +333,9 @@ vboundary(const vconst *c, const vgroup *g, __m256d HX, __m256d HY, __m256d T, _
 		_mm256_add_pd(g->x, _mm256_mul_pd(T, _mm256_add_pd(g->vx, _mm256_mul_pd(HT, g->ax)))), HX);
 	__m256d GY = _mm256_sub_pd(
 		_mm256_add_pd(g->y, _mm256_mul_pd(T, _mm256_add_pd(g->vy, _mm256_mul_pd(HT, g->ay)))), HY);
-	*D = _mm256_mul_pd(c->two,
-	                   _mm256_add_pd(_mm256_mul_pd(GX, _mm256_add_pd(g->vx, _mm256_mul_pd(T, g->ax))),
-	                                 _mm256_mul_pd(GY, _mm256_add_pd(g->vy, _mm256_mul_pd(T, g->ay)))));
+	__m256d UX = _mm256_add_pd(g->vx, _mm256_mul_pd(T, g->ax));
+	__m256d UY = _mm256_add_pd(g->vy, _mm256_mul_pd(T, g->ay));
+	*D = _mm256_mul_pd(c->two, _mm256_add_pd(_mm256_mul_pd(GX, UX), _mm256_mul_pd(GY, UY)));
 	return _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(GX, GX), _mm256_mul_pd(GY, GY)), c->rc2);
 }
 
@@ -445,8 +450,10 @@ vcross(vgroup *g, const vgroup *n, vlists L, __m256i CNT, int lanes, const vcons
 	/* Drift to the crossing; close the kick with the field of the cones that
 	 * covered the start. */
 	__m256d HB = _mm256_mul_pd(c->half, SB);
-	__m256d XS = _mm256_add_pd(g->x, _mm256_mul_pd(SB, _mm256_add_pd(g->vx, _mm256_mul_pd(HB, g->ax))));
-	__m256d YS = _mm256_add_pd(g->y, _mm256_mul_pd(SB, _mm256_add_pd(g->vy, _mm256_mul_pd(HB, g->ay))));
+	__m256d KX = _mm256_add_pd(g->vx, _mm256_mul_pd(HB, g->ax));
+	__m256d KY = _mm256_add_pd(g->vy, _mm256_mul_pd(HB, g->ay));
+	__m256d XS = _mm256_add_pd(g->x, _mm256_mul_pd(SB, KX));
+	__m256d YS = _mm256_add_pd(g->y, _mm256_mul_pd(SB, KY));
 	/* At the crossing, one pass over the start's list gives both the field
 	 * of the cones that covered the start and the field there (the list
 	 * serves points near the start; one farther looks up its own). */
@@ -496,8 +503,9 @@ vcross(vgroup *g, const vgroup *n, vlists L, __m256i CNT, int lanes, const vcons
 	__m256d GY = _mm256_sub_pd(SY, _mm256_mul_pd(c->w2, YS));
 	if (far)
 		vaccel(c, m, XS, YS, &GX, &GY, &GSIG, &GD2);
-	__m256d VXS = _mm256_add_pd(_mm256_add_pd(g->vx, _mm256_mul_pd(HB, g->ax)), _mm256_mul_pd(HB, OX));
-	__m256d VYS = _mm256_add_pd(_mm256_add_pd(g->vy, _mm256_mul_pd(HB, g->ay)), _mm256_mul_pd(HB, OY));
+	/* vx + (sb / 2) ax, the drift's own inner term, then the closing kick. */
+	__m256d VXS = _mm256_add_pd(KX, _mm256_mul_pd(HB, OX));
+	__m256d VYS = _mm256_add_pd(KY, _mm256_mul_pd(HB, OY));
 	/* The rest of the step, which must see no further crossing or apex. */
 	__m256d REM = _mm256_sub_pd(H, SB);
 	ACT = _mm256_and_pd(ACT, _mm256_cmp_pd(REM, c->zero, _CMP_GT_OQ));
@@ -702,7 +710,6 @@ __attribute__((target("avx2"))) static void vconst_init(vconst *c, const plenum_
 	c->ones = _mm256_set1_epi64x(-1);
 	c->gnx = _mm_set1_epi32(m->gnx);
 	c->step = h;
-	c->sentinel = m->rec[m->n];
 }
 
 /* The whole batch of plan p in the lanes, which stay in registers from one
