@@ -10,6 +10,30 @@
 #include <stddef.h>
 #include "plenum/metrics.h"
 
+/* plenum_coverage_add of point k to grid c[k], for k < n (at most 8): the
+ * divisions first, for all of them, so that they overlap. */
+static inline void plenum_coverage_add_n_(plenum_coverage *c, const double *x, const double *y,
+                                          unsigned n)
+{
+	double fx[8], fy[8];
+	for (unsigned k = 0; k < n; k++) {
+		double half = 0.5 * c[k].side * c[k].cell;
+		fx[k] = (x[k] + half) / c[k].cell;
+		fy[k] = (y[k] + half) / c[k].cell;
+	}
+	for (unsigned k = 0; k < n; k++) {
+		plenum_coverage *g = &c[k];
+		if (!(fx[k] >= 0.0 && fy[k] >= 0.0 && fx[k] < g->side && fy[k] < g->side))
+			continue;
+		size_t i = (size_t)fy[k] * (size_t)g->side + (size_t)fx[k];
+		if (!g->inside[i])
+			continue;
+		if (g->counts[i]++ == 0)
+			g->visited++;
+		g->samples++;
+	}
+}
+
 /* plenum_coverage_add, inline. */
 static inline void plenum_coverage_add_(plenum_coverage *c, double x, double y)
 {

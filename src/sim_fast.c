@@ -80,10 +80,16 @@ static void plan_sample(batch_plan *p, long long k)
 	p->at_cov += cov ? p->every_cov : 0;
 	p->at_01 += s01 ? p->every_01 : 0;
 	p->at_renorm += renorm ? p->every_renorm : 0;
+	if (cov) {
+		double x[PLENUM_EVAL_BATCH], y[PLENUM_EVAL_BATCH];
+		for (unsigned r = 0; r < PLENUM_EVAL_BATCH; r++) {
+			x[r] = p->st[2 * r].x;
+			y[r] = p->st[2 * r].y;
+		}
+		plenum_coverage_add_n_(p->sc->cov, x, y, PLENUM_EVAL_BATCH);
+	}
 	for (unsigned r = 0; r < PLENUM_EVAL_BATCH; r++) {
 		plenum_state *a = &p->st[2 * r], *b = &p->st[2 * r + 1];
-		if (cov)
-			plenum_coverage_add_(&p->sc->cov[r], a->x, a->y);
 		if (s01)
 			p->sc->phi[r][p->k01[r]++] = a->x;
 		if (renorm)
