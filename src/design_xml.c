@@ -461,7 +461,7 @@ done:
 
 /* ---- writing ---- */
 
-static int put_escaped(plenum_buf *b, const char *s)
+int plenum_xml_put_escaped_(plenum_buf *b, const char *s)
 {
 	int rc = 0;
 	for (; *s && rc == 0; s++) {
@@ -489,11 +489,11 @@ int plenum_design_write_xml(const plenum_design *d, plenum_buf *b)
 #define TRY(x) do { if ((rc = (x)) < 0) return rc; } while (0)
 	TRY(plenum_buf_puts(b, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"));
 	TRY(plenum_buf_puts(b, "<design xmlns=\"" PLENUM_DESIGN_NS "\" name=\""));
-	TRY(put_escaped(b, d->name));
+	TRY(plenum_xml_put_escaped_(b, d->name));
 	TRY(plenum_buf_puts(b, "\""));
 	if (d->date[0]) {
 		TRY(plenum_buf_puts(b, " date=\""));
-		TRY(put_escaped(b, d->date));
+		TRY(plenum_xml_put_escaped_(b, d->date));
 		TRY(plenum_buf_puts(b, "\""));
 	}
 	TRY(plenum_buf_puts(b, ">\n  <sheet"));
@@ -501,7 +501,7 @@ int plenum_design_write_xml(const plenum_design *d, plenum_buf *b)
 	TRY(put_qty(b, "height", d->sheet.height, PLENUM_QTY_LENGTH));
 	TRY(put_qty(b, "thickness", d->sheet.thickness, PLENUM_QTY_LENGTH));
 	TRY(plenum_buf_puts(b, " material=\""));
-	TRY(put_escaped(b, d->sheet.material));
+	TRY(plenum_xml_put_escaped_(b, d->sheet.material));
 	TRY(plenum_buf_printf(b, "\"/>\n  <array shape=\"%s\"",
 	                      plenum_region_shape_to_string(d->region.shape)));
 	if (d->region.shape == PLENUM_REGION_DISC) {
@@ -531,9 +531,9 @@ int plenum_design_write_xml(const plenum_design *d, plenum_buf *b)
 	const plenum_provenance *p = &d->provenance;
 	if (p->present) {
 		TRY(plenum_buf_puts(b, "  <provenance algorithm=\""));
-		TRY(put_escaped(b, p->algorithm));
+		TRY(plenum_xml_put_escaped_(b, p->algorithm));
 		TRY(plenum_buf_puts(b, "\" version=\""));
-		TRY(put_escaped(b, p->version));
+		TRY(plenum_xml_put_escaped_(b, p->version));
 		TRY(plenum_buf_printf(b, "\" seed=\"%llu\" evaluations=\"%ld\"",
 		                      (unsigned long long)p->seed, p->evaluations));
 		if (isfinite(p->j_in_sample))

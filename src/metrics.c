@@ -56,7 +56,7 @@ int plenum_coverage_reset(plenum_coverage *c, double radius, double cell)
 
 void plenum_coverage_add(plenum_coverage *c, double x, double y)
 {
-	plenum_coverage_add_(c, x, y);
+	plenum_coverage_add_n_(c, &x, &y, 1);
 }
 
 double plenum_coverage_fraction(const plenum_coverage *c)

@@ -1,9 +1,9 @@
 /* src/metrics_internal.h: what the batched evaluation takes from the
- * metrics, private to the library: the coverage grid's point inline, and
- * the 0-1 test's table of cosines and sines.  The test's frequencies come
- * from a fixed seed, so every series of the same length needs the same
- * values; the batched evaluation builds them once per thread instead of
- * once per release. */
+ * metrics, private to the library: points added to several coverage grids
+ * at once, and the 0-1 test's table of cosines and sines.  The test's
+ * frequencies come from a fixed seed, so every series of the same length
+ * needs the same values; the batched evaluation builds them once per
+ * thread instead of once per release. */
 #ifndef PLENUM_METRICS_INTERNAL_H
 #define PLENUM_METRICS_INTERNAL_H
 
@@ -11,7 +11,8 @@
 #include "plenum/metrics.h"
 
 /* plenum_coverage_add of point k to grid c[k], for k < n (at most 8): the
- * divisions first, for all of them, so that they overlap. */
+ * divisions first, for all of them, so that they overlap.  The public
+ * plenum_coverage_add is this with n = 1. */
 static inline void plenum_coverage_add_n_(plenum_coverage *c, const double *x, const double *y,
                                           unsigned n)
 {
@@ -32,21 +33,6 @@ static inline void plenum_coverage_add_n_(plenum_coverage *c, const double *x, c
 			g->visited++;
 		g->samples++;
 	}
-}
-
-/* plenum_coverage_add, inline. */
-static inline void plenum_coverage_add_(plenum_coverage *c, double x, double y)
-{
-	double half = 0.5 * c->side * c->cell;
-	double fx = (x + half) / c->cell, fy = (y + half) / c->cell;
-	if (!(fx >= 0.0 && fy >= 0.0 && fx < c->side && fy < c->side))
-		return;
-	size_t k = (size_t)fy * (size_t)c->side + (size_t)fx;
-	if (!c->inside[k])
-		return;
-	if (c->counts[k]++ == 0)
-		c->visited++;
-	c->samples++;
 }
 
 typedef struct {

@@ -14,6 +14,7 @@
 #include <cairo-svg.h>
 #include "c_locale.h"
 #include "render_internal.h"
+#include "xml_internal.h"
 
 #define PT_PER_M (72.0 / 0.0254)
 
@@ -47,6 +48,22 @@ static int cairo_fail(const char *what, cairo_status_t st)
 		return plenum_error(PLENUM_ENOMEM, "out of memory drawing the %s", what);
 	return plenum_error(PLENUM_EIO, "cairo could not draw the %s: %s", what,
 	                    cairo_status_to_string(st));
+}
+
+/* Ends the drawing on *cr and writes the stream surface surf out into s:
+ * 0, or the error of cairo's drawing, of its writing or of the sink. */
+static int finish_stream(cairo_t **cr, cairo_surface_t *surf, const sink *s, const char *what)
+{
+	cairo_status_t st = cairo_status(*cr);
+	if (st)
+		return cairo_fail(what, st);
+	cairo_destroy(*cr);
+	*cr = NULL;
+	cairo_surface_finish(surf);
+	if ((st = cairo_surface_status(surf)) || s->failed)
+		return s->failed ? plenum_error(PLENUM_ENOMEM, "out of memory writing the %s", what)
+		                 : cairo_fail(what, st);
+	return 0;
 }
 
 /* ---- PDF ---- */
@@ -244,18 +261,8 @@ int plenum_render_pdf(plenum_buf *out, size_t npages, const double *sizes,
 		cairo_restore(cr);
 		cairo_show_page(cr);
 	}
-	if ((st = cairo_status(cr))) {
-		rc = cairo_fail("PDF", st);
+	if ((rc = finish_stream(&cr, surf, &s, "PDF")) < 0)
 		goto done;
-	}
-	cairo_destroy(cr);
-	cr = NULL;
-	cairo_surface_finish(surf);
-	if ((st = cairo_surface_status(surf)) || s.failed) {
-		rc = s.failed ? plenum_error(PLENUM_ENOMEM, "out of memory writing the PDF")
-		              : cairo_fail("PDF", st);
-		goto done;
-	}
 	rc = plenum_render_pdf_finish(out, raw.data, raw.len, meta->pdf_date);
 done:
 	if (cr)
@@ -268,21 +275,6 @@ done:
 }
 
 /* ---- SVG ---- */
-
-static int put_escaped(plenum_buf *b, const char *s)
-{
-	int rc = 0;
-	for (; *s && rc >= 0; s++) {
-		switch (*s) {
-		case '&': rc = plenum_buf_puts(b, "&amp;"); break;
-		case '<': rc = plenum_buf_puts(b, "&lt;"); break;
-		case '>': rc = plenum_buf_puts(b, "&gt;"); break;
-		case '"': rc = plenum_buf_puts(b, "&quot;"); break;
-		default: rc = plenum_buf_append(b, s, 1); break;
-		}
-	}
-	return rc;
-}
 
 /* A length in mm with at most four decimals, trailing zeros dropped. */
 static void mm_text(char *buf, size_t n, double m)
@@ -364,18 +356,8 @@ int plenum_render_svg(plenum_buf *out, double w, double h, const plenum_render_m
 	plenum_render_font_options(cr);
 	cairo_scale(cr, 1000.0, 1000.0);
 	fn(cr, 0, payload);
-	if ((st = cairo_status(cr))) {
-		rc = cairo_fail("SVG", st);
+	if ((rc = finish_stream(&cr, surf, &s, "SVG")) < 0)
 		goto done;
-	}
-	cairo_destroy(cr);
-	cr = NULL;
-	cairo_surface_finish(surf);
-	if ((st = cairo_surface_status(surf)) || s.failed) {
-		rc = s.failed ? plenum_error(PLENUM_ENOMEM, "out of memory writing the SVG")
-		              : cairo_fail("SVG", st);
-		goto done;
-	}
 	const char *end = raw.data + raw.len;
 	const char *root = find_in(raw.data, end, "<svg");
 	const char *root_end = root ? memchr(root, '>', (size_t)(end - root)) : NULL;
@@ -396,7 +378,7 @@ int plenum_render_svg(plenum_buf *out, double w, double h, const plenum_render_m
 	if (rc >= 0 && meta->title) {
 		rc = plenum_buf_puts(out, "<title>");
 		if (rc >= 0)
-			rc = put_escaped(out, meta->title);
+			rc = plenum_xml_put_escaped_(out, meta->title);
 		if (rc >= 0)
 			rc = plenum_buf_puts(out, "</title>\n");
 	}

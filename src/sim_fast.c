@@ -21,6 +21,7 @@
 #endif
 
 #define LANES 4                        /* one AVX2 vector of doubles */
+_Static_assert(PLENUM_EVAL_BATCH <= 8, "plenum_coverage_add_n_ takes at most 8 points");
 #define ALL_LANES (2 * PLENUM_EVAL_BATCH) /* a release and its shadow each */
 
 void plenum_eval_scratch_init(plenum_eval_scratch *sc)
@@ -172,7 +173,7 @@ __attribute__((target("avx2"), always_inline)) static inline void vload(vgroup *
 }
 
 __attribute__((target("avx2"), always_inline)) static inline void vstore(const vgroup *g, plenum_state *st,
-                                                          int *acted, double elapsed)
+                                                          int *acted)
 {
 	__m256d r[4];
 	transpose4(g->x, g->y, g->vx, g->vy, r);
@@ -183,10 +184,8 @@ __attribute__((target("avx2"), always_inline)) static inline void vstore(const v
 		_mm256_storeu_pd(&st[l].ax, r[l]);
 	long long oa[LANES];
 	_mm256_storeu_si256((__m256i *)oa, g->act);
-	for (int l = 0; l < LANES; l++) {
-		st[l].t += elapsed;
+	for (int l = 0; l < LANES; l++)
 		acted[l] = oa[l] != 0;
-	}
 }
 
 /* The candidate lists of the cells holding the four points (X, Y), as
@@ -232,6 +231,24 @@ vcells(const vconst *c, const plenum_model *m, __m256d X, __m256d Y, const doubl
 	return _mm256_cvtepu32_epi64(C32);
 }
 
+/* Candidate i of each lane's list: the four records (hx, hy, ha, key)
+ * transposed into four vectors. */
+__attribute__((target("avx2"), always_inline)) static inline void
+vrecords(const double *const list[LANES], uint32_t i, __m256d *HX, __m256d *HY, __m256d *HA,
+         __m256i *KEY)
+{
+	__m256d q0 = _mm256_load_pd(list[0] + 4 * (size_t)i);
+	__m256d q1 = _mm256_load_pd(list[1] + 4 * (size_t)i);
+	__m256d q2 = _mm256_load_pd(list[2] + 4 * (size_t)i);
+	__m256d q3 = _mm256_load_pd(list[3] + 4 * (size_t)i);
+	__m256d t0 = _mm256_unpacklo_pd(q0, q1), t1 = _mm256_unpackhi_pd(q0, q1);
+	__m256d t2 = _mm256_unpacklo_pd(q2, q3), t3 = _mm256_unpackhi_pd(q2, q3);
+	*HX = _mm256_permute2f128_pd(t0, t2, 0x20);
+	*HY = _mm256_permute2f128_pd(t1, t3, 0x20);
+	*HA = _mm256_permute2f128_pd(t0, t2, 0x31);
+	*KEY = _mm256_castpd_si256(_mm256_permute2f128_pd(t1, t3, 0x31));
+}
+
 /* A group's step in progress: the half-step velocity, the end, its
  * candidates and the sums over them so far. */
 typedef struct {
@@ -248,6 +265,16 @@ typedef struct {
 	uint32_t maxc;
 	int atstart;
 } vlists;
+
+/* The sums over the candidates, empty: no force, no cone, no distance. */
+__attribute__((target("avx2"), always_inline)) static inline void vsums_start(vwork *w,
+                                                                              const vconst *c)
+{
+	w->SX = c->zero;
+	w->SY = c->zero;
+	w->MD2 = c->rc2;
+	w->SIG1 = c->izero;
+}
 
 /* A step's start: the drift, and the candidates looked up at the start so
  * that the lookup does not wait for the step's end: a list serves points
@@ -269,10 +296,7 @@ vbegin(const vgroup *g, const vconst *c, const plenum_model *m, vwork *w)
 		w->CNT = vcells(c, m, w->X1, w->Y1, w->list, &w->maxc);
 		w->atstart = 0;
 	}
-	w->SX = c->zero;
-	w->SY = c->zero;
-	w->MD2 = c->rc2;
-	w->SIG1 = c->izero;
+	vsums_start(w, c);
 }
 
 /* Candidate i of every lane, the trips taken in order from 0: the scalar
@@ -280,15 +304,9 @@ vbegin(const vgroup *g, const vconst *c, const plenum_model *m, vwork *w)
 __attribute__((target("avx2"), always_inline)) static inline void vtrip(vwork *w, const vconst *c,
                                                                         uint32_t i)
 {
-	/* Four records (hx, hy, ha, key) transposed into four vectors. */
-	__m256d q0 = _mm256_load_pd(w->list[0] + 4 * (size_t)i);
-	__m256d q1 = _mm256_load_pd(w->list[1] + 4 * (size_t)i);
-	__m256d q2 = _mm256_load_pd(w->list[2] + 4 * (size_t)i);
-	__m256d q3 = _mm256_load_pd(w->list[3] + 4 * (size_t)i);
-	__m256d t0 = _mm256_unpacklo_pd(q0, q1), t1 = _mm256_unpackhi_pd(q0, q1);
-	__m256d t2 = _mm256_unpacklo_pd(q2, q3), t3 = _mm256_unpackhi_pd(q2, q3);
-	__m256d HX = _mm256_permute2f128_pd(t0, t2, 0x20);
-	__m256d HY = _mm256_permute2f128_pd(t1, t3, 0x20);
+	__m256d HX, HY, HA;
+	__m256i KEY;
+	vrecords(w->list, i, &HX, &HY, &HA, &KEY);
 	__m256d DX = _mm256_sub_pd(w->X1, HX), DY = _mm256_sub_pd(w->Y1, HY);
 	__m256d D2 = _mm256_add_pd(_mm256_mul_pd(DX, DX), _mm256_mul_pd(DY, DY));
 	/* A lane past its own list reads another cell's record: not its. */
@@ -297,8 +315,6 @@ __attribute__((target("avx2"), always_inline)) static inline void vtrip(vwork *w
 	w->CNT = _mm256_sub_epi64(w->CNT, c->ione);
 	/* No test for a trip with no lane inside: its square root and division
 	 * cost less than the branch mispredicted. */
-	__m256d HA = _mm256_permute2f128_pd(t0, t2, 0x31);
-	__m256i KEY = _mm256_castpd_si256(_mm256_permute2f128_pd(t1, t3, 0x31));
 	w->SIG1 = _mm256_add_epi64(w->SIG1, _mm256_and_si256(KEY, _mm256_castpd_si256(IN)));
 	w->MD2 = _mm256_blendv_pd(w->MD2, _mm256_min_pd(D2, w->MD2), IN);
 	__m256d POS = _mm256_and_pd(IN, _mm256_cmp_pd(D2, c->zero, _CMP_GT_OQ));
@@ -308,25 +324,37 @@ __attribute__((target("avx2"), always_inline)) static inline void vtrip(vwork *w
 }
 
 /* The acceleration, membership signature and least squared distance at the
- * four points (PX, PY), as plenum_model_accel_grid finds them. */
+ * four points (PX, PY) through the lists list (counts CNT, the longest
+ * maxc), which must serve the points. */
 __attribute__((target("avx2"), always_inline)) static inline void
-vaccel(const vconst *c, const plenum_model *m, __m256d PX, __m256d PY, __m256d *AX, __m256d *AY,
-       __m256i *SIG, __m256d *MD2)
+vaccel_lists(const vconst *c, __m256d PX, __m256d PY, const double *const list[LANES],
+             __m256i CNT, uint32_t maxc, __m256d *AX, __m256d *AY, __m256i *SIG, __m256d *MD2)
 {
 	vwork w;
 	w.X1 = PX;
 	w.Y1 = PY;
-	w.CNT = vcells(c, m, PX, PY, w.list, &w.maxc);
-	w.SX = c->zero;
-	w.SY = c->zero;
-	w.MD2 = c->rc2;
-	w.SIG1 = c->izero;
-	for (uint32_t i = 0; i < w.maxc; i++)
+	w.CNT = CNT;
+	for (int l = 0; l < LANES; l++)
+		w.list[l] = list[l];
+	vsums_start(&w, c);
+	for (uint32_t i = 0; i < maxc; i++)
 		vtrip(&w, c, i);
 	*AX = _mm256_sub_pd(w.SX, _mm256_mul_pd(c->w2, PX));
 	*AY = _mm256_sub_pd(w.SY, _mm256_mul_pd(c->w2, PY));
 	*SIG = w.SIG1;
 	*MD2 = w.MD2;
+}
+
+/* The same as plenum_model_accel_grid finds them, through the points' own
+ * cells. */
+__attribute__((target("avx2"), always_inline)) static inline void
+vaccel(const vconst *c, const plenum_model *m, __m256d PX, __m256d PY, __m256d *AX, __m256d *AY,
+       __m256i *SIG, __m256d *MD2)
+{
+	const double *list[LANES];
+	uint32_t maxc;
+	__m256i CNT = vcells(c, m, PX, PY, list, &maxc);
+	vaccel_lists(c, PX, PY, list, CNT, maxc, AX, AY, SIG, MD2);
 }
 
 /* g(T) and its derivative *D for the crossing holes (HX, HY), as the
@@ -390,14 +418,9 @@ vcross(vgroup *g, const vgroup *n, vlists L, __m256i CNT, int lanes, const vcons
 	__m256d JHX = c->zero, JHY = c->zero, JG0 = c->one, JG1 = c->one, IN0 = c->zero;
 	__m256i NCH = c->izero;
 	for (uint32_t i = 0; i < maxc; i++) {
-		__m256d q0 = _mm256_load_pd(list[0] + 4 * (size_t)i);
-		__m256d q1 = _mm256_load_pd(list[1] + 4 * (size_t)i);
-		__m256d q2 = _mm256_load_pd(list[2] + 4 * (size_t)i);
-		__m256d q3 = _mm256_load_pd(list[3] + 4 * (size_t)i);
-		__m256d t0 = _mm256_unpacklo_pd(q0, q1), t1 = _mm256_unpackhi_pd(q0, q1);
-		__m256d t2 = _mm256_unpacklo_pd(q2, q3), t3 = _mm256_unpackhi_pd(q2, q3);
-		__m256d HX = _mm256_permute2f128_pd(t0, t2, 0x20);
-		__m256d HY = _mm256_permute2f128_pd(t1, t3, 0x20);
+		__m256d HX, HY, HA;
+		__m256i KEY;
+		vrecords(list, i, &HX, &HY, &HA, &KEY);
 		__m256d AX0 = _mm256_sub_pd(g->x, HX), AY0 = _mm256_sub_pd(g->y, HY);
 		__m256d BX1 = _mm256_sub_pd(n->x, HX), BY1 = _mm256_sub_pd(n->y, HY);
 		__m256d G0 = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(AX0, AX0), _mm256_mul_pd(AY0, AY0)),
@@ -471,16 +494,9 @@ vcross(vgroup *g, const vgroup *n, vlists L, __m256i CNT, int lanes, const vcons
 		              _CMP_LT_OQ),
 		ACT));
 	for (uint32_t i = 0; i < maxc; i++) {
-		__m256d q0 = _mm256_load_pd(list[0] + 4 * (size_t)i);
-		__m256d q1 = _mm256_load_pd(list[1] + 4 * (size_t)i);
-		__m256d q2 = _mm256_load_pd(list[2] + 4 * (size_t)i);
-		__m256d q3 = _mm256_load_pd(list[3] + 4 * (size_t)i);
-		__m256d t0 = _mm256_unpacklo_pd(q0, q1), t1 = _mm256_unpackhi_pd(q0, q1);
-		__m256d t2 = _mm256_unpacklo_pd(q2, q3), t3 = _mm256_unpackhi_pd(q2, q3);
-		__m256d HX = _mm256_permute2f128_pd(t0, t2, 0x20);
-		__m256d HY = _mm256_permute2f128_pd(t1, t3, 0x20);
-		__m256d HA = _mm256_permute2f128_pd(t0, t2, 0x31);
-		__m256i KEY = _mm256_castpd_si256(_mm256_permute2f128_pd(t1, t3, 0x31));
+		__m256d HX, HY, HA;
+		__m256i KEY;
+		vrecords(list, i, &HX, &HY, &HA, &KEY);
 		__m256d VALID = _mm256_castsi256_pd(
 			_mm256_cmpgt_epi64(CNT, _mm256_set1_epi64x((long long)i)));
 		__m256d AX0 = _mm256_sub_pd(g->x, HX), AY0 = _mm256_sub_pd(g->y, HY);
@@ -529,22 +545,7 @@ vcross(vgroup *g, const vgroup *n, vlists L, __m256i CNT, int lanes, const vcons
 		    ACT))) {
 		vaccel(c, m, X1, Y1, &A1X, &A1Y, &SIG1, &MD2);
 	} else {
-		vwork w;
-		w.X1 = X1;
-		w.Y1 = Y1;
-		w.CNT = CNT;
-		for (int l = 0; l < LANES; l++)
-			w.list[l] = list[l];
-		w.SX = c->zero;
-		w.SY = c->zero;
-		w.MD2 = c->rc2;
-		w.SIG1 = c->izero;
-		for (uint32_t i = 0; i < maxc; i++)
-			vtrip(&w, c, i);
-		A1X = _mm256_sub_pd(w.SX, _mm256_mul_pd(c->w2, X1));
-		A1Y = _mm256_sub_pd(w.SY, _mm256_mul_pd(c->w2, Y1));
-		SIG1 = w.SIG1;
-		MD2 = w.MD2;
+		vaccel_lists(c, X1, Y1, list, CNT, maxc, &A1X, &A1Y, &SIG1, &MD2);
 	}
 	__m256d R2 = _mm256_mul_pd(REM, REM);
 	__m256d ZONE2 = _mm256_add_pd(
@@ -583,8 +584,8 @@ __attribute__((target("avx2"), noinline)) static void vslow(vgroup *g, const vgr
 	if (rest) {
 		plenum_state before[LANES] = {{0}}, after[LANES] = {{0}};
 		int dummy[LANES] = {0, 0, 0, 0};
-		vstore(g, before, dummy, 0.0);
-		vstore(n, after, dummy, 0.0);
+		vstore(g, before, dummy);
+		vstore(n, after, dummy);
 		for (int l = 0; l < LANES; l++) {
 			if (!(rest >> l & 1))
 				continue;
@@ -592,7 +593,7 @@ __attribute__((target("avx2"), noinline)) static void vslow(vgroup *g, const vgr
 			after[l] = before[l];
 			plenum_verlet_resolve_end_(&after[l], m, c->step, 0, &e);
 		}
-		vstore(&cur, before, dummy, 0.0);
+		vstore(&cur, before, dummy);
 		for (int l = 0; l < LANES; l++)
 			if (!(rest >> l & 1))
 				after[l] = before[l];
@@ -743,8 +744,8 @@ __attribute__((target("avx2"))) static void batch_avx2(batch_plan *p)
 			st[l].t += elapsed;
 		int whole = plan_whole(p, k);
 		if (whole) {
-			vstore(&a, st, p->acted, 0.0);
-			vstore(&b, st + LANES, p->acted + LANES, 0.0);
+			vstore(&a, st, p->acted);
+			vstore(&b, st + LANES, p->acted + LANES);
 		} else {
 			double xy[4][LANES];
 			_mm256_storeu_pd(xy[0], a.x);
@@ -764,8 +765,8 @@ __attribute__((target("avx2"))) static void batch_avx2(batch_plan *p)
 			vload(&b, st + LANES, p->acted + LANES);
 		}
 	}
-	vstore(&a, st, p->acted, 0.0);
-	vstore(&b, st + LANES, p->acted + LANES, 0.0);
+	vstore(&a, st, p->acted);
+	vstore(&b, st + LANES, p->acted + LANES);
 }
 
 static int avx2_present;
