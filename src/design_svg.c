@@ -287,32 +287,9 @@ static void skip_comma_wsp(const char **p)
 static int scan_number(const char **p, double *out)
 {
 	const char *s = *p;
-	size_t i = 0, digits = 0;
-	if (s[i] == '+' || s[i] == '-')
-		i++;
-	while (isdigit((unsigned char)s[i]))
-		i++, digits++;
-	if (s[i] == '.') {
-		size_t j = i + 1, frac = 0;
-		while (isdigit((unsigned char)s[j]))
-			j++, frac++;
-		if (frac || digits) {
-			i = j;
-			digits += frac;
-		}
-	}
-	if (!digits)
+	size_t i = plenum_number_lexeme_(s);
+	if (!i)
 		return 0;
-	if (s[i] == 'e' || s[i] == 'E') {
-		size_t j = i + 1;
-		if (s[j] == '+' || s[j] == '-')
-			j++;
-		if (isdigit((unsigned char)s[j])) {
-			while (isdigit((unsigned char)s[j]))
-				j++;
-			i = j;
-		}
-	}
 	char tmp[128];
 	if (i >= sizeof tmp)
 		return -1;
@@ -1393,25 +1370,6 @@ done:
 
 /* ---- reading ---- */
 
-typedef struct {
-	int have;
-	int line;
-	char message[512];
-} xml_capture;
-
-static void capture_error(void *payload, xmlErrorPtr err)
-{
-	xml_capture *c = payload;
-	if (c->have || !err || err->level < XML_ERR_ERROR)
-		return;
-	c->have = 1;
-	c->line = err->line;
-	snprintf(c->message, sizeof c->message, "%s", err->message ? err->message : "error");
-	size_t n = strlen(c->message);
-	while (n && (c->message[n - 1] == '\n' || c->message[n - 1] == ' '))
-		c->message[--n] = '\0';
-}
-
 /* The root's width or height in metres. */
 static int root_size(const svg_reader *r, xmlNodePtr root, const char *name, double *out)
 {
@@ -1443,7 +1401,7 @@ int plenum_design_parse_svg(plenum_design *out, const char *data, size_t len,
 	r.opts = opts;
 	xmlParserCtxtPtr ctxt = NULL;
 	xmlDocPtr doc = NULL;
-	xml_capture cap = {0};
+	plenum_xml_capture_ cap = {0};
 	int rc = 0;
 	xmlNodePtr design = NULL;
 	plenum_xml_harden();
@@ -1459,7 +1417,7 @@ int plenum_design_parse_svg(plenum_design *out, const char *data, size_t len,
 		goto done;
 	}
 	ctxt->sax->startElementNs = start_element;
-	xmlSetStructuredErrorFunc(&cap, capture_error);
+	xmlSetStructuredErrorFunc(&cap, plenum_xml_capture_error_);
 	doc = xmlCtxtReadMemory(ctxt, data, (int)len, name, NULL,
 	                        XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING |
 	                        XML_PARSE_BIG_LINES);

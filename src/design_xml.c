@@ -77,16 +77,9 @@ int plenum_xml_refuse_dtd_(const xmlDoc *doc, const char *name)
 
 /* ---- errors from libxml2 ---- */
 
-typedef struct {
-	int have;
-	int line;
-	char message[512];
-	xmlNodePtr node;
-} xml_capture;
-
-static void capture_error(void *payload, xmlErrorPtr err)
+void plenum_xml_capture_error_(void *payload, xmlErrorPtr err)
 {
-	xml_capture *c = payload;
+	plenum_xml_capture_ *c = payload;
 	if (c->have || !err || err->level < XML_ERR_ERROR)
 		return;
 	c->have = 1;
@@ -349,7 +342,7 @@ static int read_element(const reader *r, plenum_design *d)
 
 /* Says what the schema objected to, in plenum's words when the fault is in a
  * value that plenum's own readers can explain. */
-static int schema_failure(const char *file, const xml_capture *c)
+static int schema_failure(const char *file, const plenum_xml_capture_ *c)
 {
 	if (c->node && c->node->type == XML_ELEMENT_NODE && is_ours(c->node, NULL)) {
 		plenum_design scratch;
@@ -385,7 +378,7 @@ int plenum_design_parse_xml(plenum_design *out, const char *data, size_t len,
 	plenum_design_init(out);
 	xmlDocPtr doc = NULL;
 	xmlSchemaValidCtxtPtr vc = NULL;
-	xml_capture cap = {0};
+	plenum_xml_capture_ cap = {0};
 	int rc = 0;
 	plenum_xml_harden();
 	if (len == 0)
@@ -394,7 +387,7 @@ int plenum_design_parse_xml(plenum_design *out, const char *data, size_t len,
 		return plenum_error(PLENUM_EINPUT, "%s: too large", name);
 	if ((rc = plenum_xml_refuse_doctype(data, len, name)) < 0)
 		return rc;
-	xmlSetStructuredErrorFunc(&cap, capture_error);
+	xmlSetStructuredErrorFunc(&cap, plenum_xml_capture_error_);
 	doc = xmlReadMemory(data, (int)len, name, NULL,
 	                    XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
 	if (!doc || cap.have) {
@@ -425,7 +418,7 @@ int plenum_design_parse_xml(plenum_design *out, const char *data, size_t len,
 		rc = plenum_error(PLENUM_ENOMEM, "out of memory");
 		goto done;
 	}
-	xmlSchemaSetValidStructuredErrors(vc, capture_error, &cap);
+	xmlSchemaSetValidStructuredErrors(vc, plenum_xml_capture_error_, &cap);
 	if (xmlSchemaValidateDoc(vc, doc) != 0 || cap.have) {
 		rc = schema_failure(name, &cap);
 		goto done;

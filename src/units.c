@@ -71,8 +71,7 @@ double plenum_unit_factor(plenum_quantity q, const char *unit)
 	return u ? u->mul / u->div : 0;
 }
 
-/* Length of the decimal number at s ([+-]digits[.digits][e[+-]digits]), or 0. */
-static size_t number_lexeme(const char *s)
+size_t plenum_number_lexeme_(const char *s)
 {
 	size_t i = 0, digits = 0;
 	if (s[i] == '+' || s[i] == '-')
@@ -114,7 +113,7 @@ int plenum_parse_number(double *out, const char *text)
 	const char *s = text;
 	while (isspace((unsigned char)*s))
 		s++;
-	size_t n = number_lexeme(s);
+	size_t n = plenum_number_lexeme_(s);
 	const char *e = s + n;
 	while (isspace((unsigned char)*e))
 		e++;
@@ -151,7 +150,7 @@ int plenum_parse_quantity(double *out, const char *text, plenum_quantity q)
 	const char *s = text;
 	while (isspace((unsigned char)*s))
 		s++;
-	size_t n = number_lexeme(s);
+	size_t n = plenum_number_lexeme_(s);
 	if (!n)
 		return plenum_error(PLENUM_EINPUT, "'%s' is not a %s: expected a number and a unit (%s)",
 		                    text, qd->what, qd->list);
