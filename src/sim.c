@@ -271,22 +271,9 @@ static void piece(resolver *r, plenum_state *s, double h, int depth, const plenu
 		}
 		if (best == (size_t)-1) {
 			/* Nothing to locate: the plain step. */
-			double vx1 = vhx + hh * a1x, vy1 = vhy + hh * a1y;
-			if (m->gamma != 0.0) {
-				double q = 1.0 + hh * m->gamma;
-				vx1 /= q;
-				vy1 /= q;
-			}
 			if (r->ev && sig1 != s->sig)
 				emit_changes(m, list, n, s->x, s->y, x1, y1, t0 + h, r->ev, r->payload);
-			s->x = x1;
-			s->y = y1;
-			s->vx = vx1;
-			s->vy = vy1;
-			s->ax = a1x;
-			s->ay = a1y;
-			s->sig = sig1;
-			s->md2 = md2;
+			plenum_verlet_close_(s, m, hh, x1, y1, vhx, vhy, a1x, a1y, sig1, md2);
 			break;
 		}
 		/* Drift to the crossing, then close the kick with the field of the

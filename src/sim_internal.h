@@ -49,6 +49,32 @@ static inline double plenum_apex_zone2_(const plenum_model *m, double h, double 
 	return (PLENUM_APEX_ZONE * PLENUM_APEX_ZONE) * h2 * (vx * vx + vy * vy) + m->afloor * (h2 * h2);
 }
 
+/* The end of a Verlet (sub-)step: the closing half kick hh = h / 2 from
+ * the half-step velocity (vhx, vhy) with the acceleration (a1x, a1y) at the
+ * new position (x1, y1), solved implicitly for the velocity with damping;
+ * the state takes the new position, velocity, acceleration, membership
+ * signature and apex distance. */
+static inline void plenum_verlet_close_(plenum_state *s, const plenum_model *m, double hh,
+                                        double x1, double y1, double vhx, double vhy,
+                                        double a1x, double a1y, uint64_t sig1, double md2)
+{
+	double vx1 = vhx + hh * a1x;
+	double vy1 = vhy + hh * a1y;
+	if (m->gamma != 0.0) {
+		double q = 1.0 + hh * m->gamma;
+		vx1 /= q;
+		vy1 /= q;
+	}
+	s->x = x1;
+	s->y = y1;
+	s->vx = vx1;
+	s->vy = vy1;
+	s->ax = a1x;
+	s->ay = a1y;
+	s->sig = sig1;
+	s->md2 = md2;
+}
+
 /* One velocity Verlet step of length h (kick-drift-kick).  With damping the
  * closing kick is solved implicitly for the new velocity. */
 static inline void plenum_verlet_step_(plenum_state *s, const plenum_model *m, double h, int all)
@@ -75,20 +101,7 @@ static inline void plenum_verlet_step_(plenum_state *s, const plenum_model *m, d
 		plenum_verlet_resolve_end_(s, m, h, all, &e);
 		return;
 	}
-	double vx1 = vhx + hh * a1x;
-	double vy1 = vhy + hh * a1y;
-	if (m->gamma != 0.0) {
-		double q = 1.0 + hh * m->gamma;
-		vx1 /= q;
-		vy1 /= q;
-	}
-	s->x = x1;
-	s->y = y1;
-	s->vx = vx1;
-	s->vy = vy1;
-	s->ax = a1x;
-	s->ay = a1y;
-	s->md2 = md2;
+	plenum_verlet_close_(s, m, hh, x1, y1, vhx, vhy, a1x, a1y, sig1, md2);
 	s->t += h;
 }
 
