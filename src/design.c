@@ -66,7 +66,11 @@ void plenum_design_init(plenum_design *d)
 	d->pendulum.mass = 0.009;
 	d->pendulum.cone_radius = 0.019;
 	d->pendulum.cone_half_angle = 30 * PI / 180;
-	d->air.supply = PLENUM_SUPPLY_PRESSURE;
+	d->pendulum.rod_mass = d->pendulum.mass * PLENUM_ROD_FRACTION;
+	/* The built device: the paper's compressor of about 3 cfm behind a
+	 * valve, so the plenum pressure is a setting up to what the holes let
+	 * the compressor hold. */
+	d->air.supply = PLENUM_SUPPLY_FLOW;
 	d->air.plenum_pressure = 102500;
 	d->air.ambient_pressure = 101000;
 	d->air.density = 1.225;
@@ -88,6 +92,9 @@ void plenum_design_init_paper_simulation(plenum_design *d)
 	d->min_spacing = 0.05;
 	d->sheet.width = 0.6;
 	d->sheet.height = 0.6;
+	/* Appendix V's fixed 1500 Pa on a point mass, as the program has it. */
+	d->air.supply = PLENUM_SUPPLY_PRESSURE;
+	d->pendulum.rod_mass = 0.0;
 }
 
 void plenum_design_free(plenum_design *d)
@@ -337,6 +344,11 @@ static int validate_parameters(const plenum_design *d, plenum_violations *v)
 		                    "drill range #%d-#%d is not within #1-#80", d->drill_small, d->drill_large);
 	rc |= check_positive(v, d->pendulum.length, "pendulum length", "m", 1);
 	rc |= check_positive(v, d->pendulum.mass, "pendulum mass", "kg", 1);
+	double rm = d->pendulum.rod_mass;
+	if (!isfinite(rm) || rm < 0 || (isfinite(d->pendulum.mass) && rm > d->pendulum.mass))
+		rc |= add_violation(v, PLENUM_VIOLATION_PARAMETER, 0, 0, rm,
+		                    "rod mass (%g g) must lie between 0 and the pendulum's mass (%g g)",
+		                    rm * 1e3, d->pendulum.mass * 1e3);
 	rc |= check_positive(v, d->pendulum.cone_radius, "cone radius", "mm", mm);
 	double ha = d->pendulum.cone_half_angle;
 	if (!isfinite(ha) || !(ha > 0) || !(ha < PI / 2))
@@ -346,12 +358,27 @@ static int validate_parameters(const plenum_design *d, plenum_violations *v)
 	rc |= check_positive(v, d->air.ambient_pressure, "ambient pressure", "Pa", 1);
 	rc |= check_positive(v, d->air.density, "air density", "kg/m3", 1);
 	rc |= check_positive(v, d->air.gravity, "gravity", "m/s2", 1);
+	double cd = d->air.discharge;
+	if (!isfinite(cd) || !(cd > 0) || cd > 1)
+		rc |= add_violation(v, PLENUM_VIOLATION_PARAMETER, 0, 0, cd,
+		                    "discharge coefficient must lie in (0, 1] (it is %g)", cd);
+	const plenum_calibration *cal = &d->calibration;
+	if (cal->present) {
+		if (!isfinite(cal->pressure) || !(cal->pressure > 0))
+			rc |= add_violation(v, PLENUM_VIOLATION_PARAMETER, 0, 0, cal->pressure,
+			                    "calibration pressure must be above ambient (it is %g Pa)",
+			                    cal->pressure);
+		if (!isfinite(cal->deflection) || !(cal->deflection > 0))
+			rc |= add_violation(v, PLENUM_VIOLATION_PARAMETER, 0, 0, cal->deflection,
+			                    "calibration deflection must be positive (it is %g mm)",
+			                    cal->deflection * mm);
+		if (!isfinite(cal->halving) || cal->halving < 0)
+			rc |= add_violation(v, PLENUM_VIOLATION_PARAMETER, 0, 0, cal->halving,
+			                    "calibration halving must be a positive number of swings (it is %g)",
+			                    cal->halving);
+	}
 	if (d->air.supply == PLENUM_SUPPLY_FLOW) {
 		rc |= check_positive(v, d->air.flow, "air flow", "m3/s", 1);
-		double cd = d->air.discharge;
-		if (!isfinite(cd) || !(cd > 0) || cd > 1)
-			rc |= add_violation(v, PLENUM_VIOLATION_PARAMETER, 0, 0, cd,
-			                    "discharge coefficient must lie in (0, 1] (it is %g)", cd);
 	} else {
 		double p = d->air.plenum_pressure, pa = d->air.ambient_pressure;
 		if (!isfinite(p))

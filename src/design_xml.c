@@ -158,6 +158,18 @@ static int read_number(const reader *r, const char *attr, double *out)
 	return 0;
 }
 
+/* rod-mass, or when it is absent the default share of the mass just read. */
+static int read_rod_mass(const reader *r, plenum_pendulum *p)
+{
+	xmlChar *v = xmlGetNoNsProp(r->node, (const xmlChar *)"rod-mass");
+	if (!v) {
+		p->rod_mass = p->mass * PLENUM_ROD_FRACTION;
+		return 0;
+	}
+	xmlFree(v);
+	return read_qty(r, "rod-mass", PLENUM_QTY_MASS, &p->rod_mass);
+}
+
 static int read_uint(const reader *r, const char *attr, unsigned long long max,
                      unsigned long long *out)
 {
@@ -279,6 +291,7 @@ static int read_element(const reader *r, plenum_design *d)
 	} else if (!strcmp(n, "pendulum")) {
 		if ((rc = read_qty(r, "length", PLENUM_QTY_LENGTH, &d->pendulum.length)) < 0 ||
 		    (rc = read_qty(r, "mass", PLENUM_QTY_MASS, &d->pendulum.mass)) < 0 ||
+		    (rc = read_rod_mass(r, &d->pendulum)) < 0 ||
 		    (rc = read_qty(r, "cone-radius", PLENUM_QTY_LENGTH, &d->pendulum.cone_radius)) < 0 ||
 		    (rc = read_qty(r, "cone-half-angle", PLENUM_QTY_ANGLE,
 		                   &d->pendulum.cone_half_angle)) < 0)
@@ -300,6 +313,14 @@ static int read_element(const reader *r, plenum_design *d)
 		    (rc = read_qty(r, "gravity", PLENUM_QTY_ACCEL, &d->air.gravity)) < 0 ||
 		    (rc = read_qty(r, "flow", PLENUM_QTY_FLOW, &d->air.flow)) < 0 ||
 		    (rc = read_number(r, "discharge", &d->air.discharge)) < 0)
+			return rc;
+	} else if (!strcmp(n, "calibration")) {
+		plenum_calibration *c = &d->calibration;
+		c->present = 1;
+		if ((rc = read_drill(r, "drill", &c->drill)) < 0 ||
+		    (rc = read_qty(r, "pressure", PLENUM_QTY_PRESSURE, &c->pressure)) < 0 ||
+		    (rc = read_qty(r, "deflection", PLENUM_QTY_LENGTH, &c->deflection)) < 0 ||
+		    (rc = read_number(r, "halving", &c->halving)) < 0)
 			return rc;
 	} else if (!strcmp(n, "provenance")) {
 		plenum_provenance *p = &d->provenance;
@@ -507,20 +528,31 @@ int plenum_design_write_xml(const plenum_design *d, plenum_buf *b)
 	TRY(plenum_buf_printf(b, " drills=\"#%d-#%d\"/>\n  <pendulum", d->drill_small, d->drill_large));
 	TRY(put_qty(b, "length", d->pendulum.length, PLENUM_QTY_LENGTH));
 	TRY(put_qty(b, "mass", d->pendulum.mass, PLENUM_QTY_MASS));
+	TRY(put_qty(b, "rod-mass", d->pendulum.rod_mass, PLENUM_QTY_MASS));
 	TRY(put_qty(b, "cone-radius", d->pendulum.cone_radius, PLENUM_QTY_LENGTH));
 	TRY(put_qty(b, "cone-half-angle", d->pendulum.cone_half_angle, PLENUM_QTY_ANGLE));
 	TRY(plenum_buf_printf(b, "/>\n  <air supply=\"%s\"", plenum_supply_to_string(d->air.supply)));
 	if (d->air.supply == PLENUM_SUPPLY_FLOW) {
 		TRY(put_qty(b, "flow", d->air.flow, PLENUM_QTY_FLOW));
-		TRY(plenum_buf_printf(b, " discharge=\"%s\"",
-		                      plenum_format_number(t, sizeof t, d->air.discharge)));
 	} else {
 		TRY(put_qty(b, "plenum-pressure", d->air.plenum_pressure, PLENUM_QTY_PRESSURE));
 	}
+	TRY(plenum_buf_printf(b, " discharge=\"%s\"",
+	                      plenum_format_number(t, sizeof t, d->air.discharge)));
 	TRY(put_qty(b, "ambient-pressure", d->air.ambient_pressure, PLENUM_QTY_PRESSURE));
 	TRY(put_qty(b, "density", d->air.density, PLENUM_QTY_DENSITY));
 	TRY(put_qty(b, "gravity", d->air.gravity, PLENUM_QTY_ACCEL));
 	TRY(plenum_buf_puts(b, "/>\n"));
+	const plenum_calibration *c = &d->calibration;
+	if (c->present) {
+		TRY(plenum_buf_printf(b, "  <calibration drill=\"#%d\"", c->drill));
+		TRY(put_qty(b, "pressure", c->pressure, PLENUM_QTY_PRESSURE));
+		TRY(put_qty(b, "deflection", c->deflection, PLENUM_QTY_LENGTH));
+		if (c->halving > 0)
+			TRY(plenum_buf_printf(b, " halving=\"%s\"",
+			                      plenum_format_number(t, sizeof t, c->halving)));
+		TRY(plenum_buf_puts(b, "/>\n"));
+	}
 	const plenum_provenance *p = &d->provenance;
 	if (p->present) {
 		TRY(plenum_buf_puts(b, "  <provenance algorithm=\""));

@@ -1,6 +1,6 @@
 /* src/model.c: forces, potential and energy of the pendulum over a design
- * (the paper's "Physical Model": restoring force m g r / L, jet force
- * F = 2 A (P_plenum - P_ambient) sin(half angle) on the cone). */
+ * (the paper's "Physical Model", with the rigid rod-and-tip pendulum and the
+ * jet force from the jet's momentum flux derived in docs/physics.md). */
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
@@ -40,6 +40,61 @@ const char *plenum_model_kind_integrator(plenum_model_kind k)
 double plenum_model_kind_dt(plenum_model_kind k)
 {
 	return k == PLENUM_MODEL_PAPER ? 0.05 : 1e-3;
+}
+
+double plenum_pendulum_stiffness(const plenum_pendulum *p, double gravity)
+{
+	/* Gravity's torque about the pivot, (m_rod L / 2 + m_tip L) g theta,
+	 * with the tip at L theta. */
+	return (0.5 * p->rod_mass + (p->mass - p->rod_mass)) * gravity / p->length;
+}
+
+double plenum_pendulum_effective_mass(const plenum_pendulum *p)
+{
+	/* I / L^2 with I = m_rod L^2 / 3 + m_tip L^2. */
+	return p->rod_mass / 3.0 + (p->mass - p->rod_mass);
+}
+
+double plenum_jet_coefficient(const plenum_design *d)
+{
+	const plenum_calibration *c = &d->calibration;
+	if (c->present) {
+		/* The tip settled where the spring balances the jet: k d = C A dP. */
+		double dia = plenum_drill_diameter(c->drill);
+		double area = M_PI * dia * dia / 4.0;
+		return plenum_pendulum_stiffness(&d->pendulum, d->air.gravity) * c->deflection /
+		       (area * c->pressure);
+	}
+	double a = d->pendulum.cone_half_angle;
+	return 2.0 * d->air.discharge * PLENUM_JET_CV * sin(a) * cos(a);
+}
+
+double plenum_design_max_pressure(const plenum_design *d)
+{
+	return plenum_design_plenum_pressure(d) - d->air.ambient_pressure;
+}
+
+double plenum_design_quality(const plenum_design *d)
+{
+	const plenum_calibration *c = &d->calibration;
+	if (!c->present || !(c->halving > 0.0))
+		return 0.0;
+	double q = M_PI * c->halving / M_LN2;
+	return sqrt(q * q + 0.25);
+}
+
+double plenum_design_kappa(const plenum_design *d, double dp)
+{
+	if (d->nholes == 0)
+		return 0.0;
+	double area = 0.0;
+	for (size_t i = 0; i < d->nholes; i++) {
+		double dia = plenum_hole_diameter(&d->holes[i]);
+		area += M_PI * dia * dia / 4.0;
+	}
+	area /= (double)d->nholes;
+	double k = plenum_pendulum_stiffness(&d->pendulum, d->air.gravity);
+	return plenum_jet_coefficient(d) * area * dp / (k * d->pendulum.cone_radius);
 }
 
 static uint64_t splitmix64(uint64_t *x)
@@ -226,6 +281,15 @@ int plenum_model_new(plenum_model **out, const plenum_design *d, const plenum_mo
 		                                 "and gravity must be positive and finite (half-angle below 90deg)");
 		goto done;
 	}
+	if (!isfinite(p->rod_mass) || p->rod_mass < 0.0 || p->rod_mass > p->mass) {
+		rc = plenum_error(PLENUM_EINPUT, "the rod's mass must lie between 0 and the pendulum's mass");
+		goto done;
+	}
+	if (!(o.pressure < 0.0) && !(isfinite(o.pressure) && o.pressure <= 1e7)) {
+		rc = plenum_error(PLENUM_EINPUT, "plenum pressure setting must be finite and at most 10 MPa "
+		                                 "above ambient");
+		goto done;
+	}
 	if (!isfinite(o.damping_q) || o.damping_q < 0.0) {
 		rc = plenum_error(PLENUM_EINPUT, "damping quality factor must be positive (0 for none)");
 		goto done;
@@ -240,9 +304,16 @@ int plenum_model_new(plenum_model **out, const plenum_design *d, const plenum_mo
 		goto done;
 	}
 	m->kind = o.kind;
-	m->w2 = air->gravity / p->length;
+	/* The paper's program swings a point mass; the physical model the rigid
+	 * rod with its tip. */
+	if (o.kind == PLENUM_MODEL_PAPER) {
+		m->mass = p->mass;
+		m->w2 = air->gravity / p->length;
+	} else {
+		m->mass = plenum_pendulum_effective_mass(p);
+		m->w2 = plenum_pendulum_stiffness(p, air->gravity) / m->mass;
+	}
 	m->gamma = o.damping_q > 0.0 ? sqrt(m->w2) / o.damping_q : 0.0;
-	m->mass = p->mass;
 	m->rc = p->cone_radius;
 	m->rc2 = p->cone_radius * p->cone_radius;
 	m->n = d->nholes;
@@ -281,7 +352,8 @@ int plenum_model_new(plenum_model **out, const plenum_design *d, const plenum_mo
 		sorted[j] = (plenum_hole){keys[j].id, keys[j].x, keys[j].y, keys[j].drill};
 	plenum_design canon = *d;
 	canon.holes = sorted;
-	double pressure = plenum_design_plenum_pressure(&canon);
+	double pressure = o.pressure >= 0.0 ? air->ambient_pressure + o.pressure
+	                                    : plenum_design_plenum_pressure(&canon);
 	double dp = pressure - air->ambient_pressure;
 	if (!isfinite(dp) || dp < 0.0) {
 		rc = plenum_error(PLENUM_EINPUT, "the plenum pressure (%.6g Pa) must be finite and at least "
@@ -290,13 +362,18 @@ int plenum_model_new(plenum_model **out, const plenum_design *d, const plenum_mo
 	}
 	m->pressure = pressure;
 	double sign = o.kind == PLENUM_MODEL_PAPER ? -1.0 : 1.0;
-	double s = sin(p->cone_half_angle);
+	double cj = o.kind == PLENUM_MODEL_PAPER ? 2.0 * sin(p->cone_half_angle)
+	                                         : plenum_jet_coefficient(d);
+	if (!isfinite(cj) || cj < 0.0) {
+		rc = plenum_error(PLENUM_EINPUT, "the jet coefficient (%g) must be finite and positive", cj);
+		goto done;
+	}
 	uint64_t seq = 0x243f6a8885a308d3ull;
 	m->wells = 0.0;
 	double amax = 0.0;
 	for (size_t j = 0; j < m->n; j++) {
 		double area = M_PI * keys[j].d * keys[j].d / 4.0;
-		double f = 2.0 * area * dp * s;
+		double f = cj * area * dp;
 		m->hx[j] = keys[j].x;
 		m->hy[j] = keys[j].y;
 		m->hd[j] = keys[j].d;
@@ -357,6 +434,7 @@ plenum_model_kind plenum_model_get_kind(const plenum_model *m) { return m->kind;
 size_t plenum_model_nholes(const plenum_model *m) { return m->n; }
 double plenum_model_cone_radius(const plenum_model *m) { return m->rc; }
 double plenum_model_mass(const plenum_model *m) { return m->mass; }
+double plenum_model_stiffness(const plenum_model *m) { return m->mass * m->w2; }
 double plenum_model_omega(const plenum_model *m) { return sqrt(m->w2); }
 double plenum_model_period(const plenum_model *m) { return 2.0 * M_PI / sqrt(m->w2); }
 double plenum_model_plenum_pressure(const plenum_model *m) { return m->pressure; }

@@ -19,9 +19,9 @@
 
 struct plenum_model {
 	plenum_model_kind kind;
-	double w2;       /* 1/s^2, g / L */
+	double w2;       /* 1/s^2, k / m: stiffness over effective mass */
 	double gamma;    /* 1/s, damping rate omega / Q, 0 for none */
-	double mass;     /* kg */
+	double mass;     /* kg, the effective mass at the tip */
 	double rc, rc2;  /* m, m^2: cone radius and its square */
 	double pressure; /* Pa absolute, the plenum pressure the jets see */
 	double wells;    /* J, sum of F_i r_cone (bounds the paper model's wells) */

@@ -32,8 +32,11 @@ static const quantity_def quantities[PLENUM_QTY_COUNT_] = {
 		{{"deg", PI, 180}, {"rad", 1, 1}, {NULL, 0, 0}}},
 	[PLENUM_QTY_MASS] = {"mass", "g, kg", 1e4,
 		{{"g", 1, 1000}, {"kg", 1, 1}, {NULL, 0, 0}}},
-	[PLENUM_QTY_PRESSURE] = {"pressure", "Pa, kPa", 1e9,
-		{{"Pa", 1, 1}, {"kPa", 1000, 1}, {NULL, 0, 0}}},
+	[PLENUM_QTY_PRESSURE] = {"pressure", "Pa, kPa, mmH2O, inH2O", 1e9,
+		/* Conventional water columns (ISO 80000-4's 9.80665 Pa per mm,
+		 * 25.4 mm to the inch), as a water manometer reads. */
+		{{"Pa", 1, 1}, {"kPa", 1000, 1}, {"mmH2O", 9.80665, 1},
+		 {"inH2O", 249.08891, 1}, {NULL, 0, 0}}},
 	[PLENUM_QTY_DENSITY] = {"density", "kg/m3", 1e5,
 		{{"kg/m3", 1, 1}, {"kg/m^3", 1, 1}, {NULL, 0, 0}}},
 	[PLENUM_QTY_ACCEL] = {"acceleration", "m/s2", 1e4,

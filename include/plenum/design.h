@@ -40,12 +40,19 @@ typedef struct {
 	double radius;             /* m, disc only, 0.25 */
 } plenum_region;
 
+/* A rigid pendulum hung from a pivot: a uniform rod whose far end carries
+ * the cone, its LED and wiring as a point mass (docs/physics.md). */
 typedef struct {
-	double length;          /* m, 0.445 */
-	double mass;            /* kg, 0.009 */
+	double length;          /* m, pivot to cone tip, 0.445 */
+	double mass;            /* kg, everything that swings, 0.009 */
 	double cone_radius;     /* m, 0.019 */
 	double cone_half_angle; /* rad, 30 deg */
+	/* kg, the part of mass spread evenly along the rod (the rest sits at
+	 * the tip), PLENUM_ROD_FRACTION of mass by default: 0.006 */
+	double rod_mass;
 } plenum_pendulum;
+/* The default rod's share of the pendulum's mass (docs/physics.md). */
+#define PLENUM_ROD_FRACTION (2.0 / 3.0)
 
 typedef struct {
 	plenum_supply supply;    /* PLENUM_SUPPLY_PRESSURE (the paper's model) */
@@ -56,6 +63,19 @@ typedef struct {
 	double flow;             /* m^3/s, flow supply only; 3 cfm = 1.416e-3 */
 	double discharge;        /* orifice discharge coefficient, 0.6 */
 } plenum_air;
+
+/* Two bench measurements that fix the jet's strength and the damping
+ * (`plenum calibrate`, docs/physics.md): with every hole but one taped over
+ * and that one under the rest point, the tip settles at deflection from it
+ * at the manometer's pressure; with the air off, the swing's amplitude
+ * halves in halving full swings. */
+typedef struct {
+	int present;       /* 0 when the design is not calibrated */
+	int drill;         /* number drill of the open hole */
+	double pressure;   /* Pa above ambient, as the manometer reads */
+	double deflection; /* m, rest point to where the tip settles */
+	double halving;    /* full swings to half amplitude; 0: not measured */
+} plenum_calibration;
 
 /* Where a design came from, as `plenum optimise` records it. */
 typedef struct {
@@ -87,6 +107,7 @@ typedef struct plenum_design {
 	int drill_large;       /* number of the largest allowed drill, 25 */
 	plenum_pendulum pendulum;
 	plenum_air air;
+	plenum_calibration calibration;
 	plenum_provenance provenance;
 	size_t nholes;
 	size_t cap;

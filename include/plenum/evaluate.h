@@ -43,10 +43,22 @@ typedef struct {
 	/* 1: integrate through the plain scalar loop over every hole instead of
 	 * the batched per-cell candidate lists; results are bit-identical. 0 */
 	int reference;
+	/* Pa above ambient: score at this one valve setting; negative for the
+	 * valve curve (a flow supply) or the regulated pressure.  -1 */
+	double pressure;
 } plenum_eval_options;
-#define PLENUM_EVAL_OPTIONS_INIT                                                         \
-	{PLENUM_EVAL_RELEASES, PLENUM_EVAL_DURATION, PLENUM_EVAL_DT, PLENUM_EVAL_SEED, 0, 0, \
-	 PLENUM_MODEL_PHYSICAL, 0.0, 0}
+#define PLENUM_EVAL_OPTIONS_INIT                                                    \
+	{.releases = PLENUM_EVAL_RELEASES, .duration = PLENUM_EVAL_DURATION,            \
+	 .dt = PLENUM_EVAL_DT, .seed = PLENUM_EVAL_SEED, .stream = 0, .threads = 0,     \
+	 .model = PLENUM_MODEL_PHYSICAL, .damping_q = 0.0, .reference = 0, .pressure = -1.0}
+
+/* The valve curve (docs/objective.md): settings where kappa is a power of
+ * sqrt(2) from 1/4 to 4, below the supply's limit, and the limit itself.
+ * A setting's band reaches a factor sqrt(2) either side of it. */
+#define PLENUM_VALVE_MAX 16
+#define PLENUM_VALVE_KAPPA_LO 0.25
+#define PLENUM_VALVE_KAPPA_HI 4.0
+#define PLENUM_VALVE_BAND 1.4142135623730951
 
 /* What one release gives. */
 typedef struct {
@@ -70,7 +82,19 @@ typedef struct {
 	double zero_one;            /* mean K of the 0-1 test */
 	double chaotic_fraction;    /* releases judged chaotic */
 	double free_swing_fraction; /* releases that never meet a jet */
-	double plenum_pressure;     /* Pa absolute, as the jets see it */
+	double plenum_pressure;     /* Pa absolute, as the jets see it at the recommended setting */
+	/* Pa above ambient: what the supply holds through these holes with the
+	 * valve open (a regulated supply: its pressure). */
+	double max_pressure;
+	/* Pa above ambient: the setting whose band scores best, the one the
+	 * components above were measured at. */
+	double recommended_pressure;
+	double kappa;               /* plenum_design_kappa at the recommended setting */
+	/* J at each setting the curve tried, ascending in pressure; objective
+	 * is the mean of those within the recommended setting's band. */
+	unsigned valve_points;
+	double valve_pressure[PLENUM_VALVE_MAX]; /* Pa above ambient */
+	double valve_j[PLENUM_VALVE_MAX];
 	unsigned releases;
 	double duration;            /* s */
 	double dt;                  /* s */
@@ -78,7 +102,8 @@ typedef struct {
 	uint64_t steps;             /* integration steps, shadows included */
 } plenum_eval_result;
 
-/* Scores design d (opts NULL: the defaults).  The design need not be
+/* Scores design d (opts NULL: the defaults) at each setting of its valve
+ * curve, or at opts->pressure, and reports the best band's mean J.  The design need not be
  * valid: an invalid one is scored all the same.  Fails with PLENUM_EINPUT
  * for senseless options or physics, PLENUM_ENOMEM, never otherwise. */
 int plenum_evaluate(plenum_eval_result *out, const plenum_design *d, const plenum_eval_options *opts);
@@ -87,6 +112,38 @@ int plenum_evaluate(plenum_eval_result *out, const plenum_design *d, const plenu
  * be NULL). */
 int plenum_evaluate_releases(plenum_eval_result *out, plenum_eval_release *per_release,
                              const plenum_design *d, const plenum_eval_options *opts);
+
+/* ---- the builder's tolerances ---- */
+
+/* What a builder gets wrong, each drawn uniformly over its interval
+ * (docs/objective.md): every hole's x and y within +-hole_position, the
+ * pendulum's length and mass within +-length and +-mass (fractions), the
+ * cone's radius within +-cone_radius, and the discharge coefficient over
+ * [discharge_lo, discharge_hi]. */
+typedef struct {
+	unsigned samples;     /* built devices drawn, 16 */
+	uint64_t seed;        /* 1 */
+	double hole_position; /* m, 0.2 mm */
+	double length;        /* fraction, 0.02 */
+	double cone_radius;   /* m, 2 mm */
+	double discharge_lo;  /* 0.6 */
+	double discharge_hi;  /* 0.8 */
+	double mass;          /* fraction, 0.10 */
+} plenum_tolerance_options;
+#define PLENUM_TOLERANCE_OPTIONS_INIT                                                     \
+	{.samples = 16, .seed = 1, .hole_position = 0.2e-3, .length = 0.02,                   \
+	 .cone_radius = 2e-3, .discharge_lo = 0.6, .discharge_hi = 0.8, .mass = 0.10}
+
+typedef struct {
+	unsigned samples;
+	double mean, sd;            /* of J over the built devices, each at its own best valve setting */
+	double min, q25, median, q75, max;
+} plenum_tolerance_result;
+
+/* Scores `samples` perturbed copies of d with eo (NULL: the defaults); the
+ * same seed gives the same devices. */
+int plenum_evaluate_tolerances(plenum_tolerance_result *out, const plenum_design *d,
+                               const plenum_eval_options *eo, const plenum_tolerance_options *to);
 
 /* Release point k (at rest, m) of the set (seed, stream) in region reg. */
 void plenum_eval_release_point(const plenum_region *reg, uint64_t seed, uint64_t stream,

@@ -38,10 +38,43 @@ typedef struct {
 	plenum_model_kind kind; /* PLENUM_MODEL_PHYSICAL */
 	/* Quality factor Q of a linear damping force -(m omega / Q) v, omega the
 	 * small-swing angular frequency; 0 means no damping (the default, as in
-	 * the paper). */
+	 * the paper).  plenum_design_quality gives a calibrated design's. */
 	double damping_q;
+	/* Pa above ambient: the plenum pressure the valve is set to; negative
+	 * for the design's own (a regulated supply's pressure, or what a flow
+	 * supply holds with the valve open).  -1 */
+	double pressure;
 } plenum_model_options;
-#define PLENUM_MODEL_OPTIONS_INIT {PLENUM_MODEL_PHYSICAL, 0.0}
+#define PLENUM_MODEL_OPTIONS_INIT {.kind = PLENUM_MODEL_PHYSICAL, .damping_q = 0.0, .pressure = -1.0}
+
+/* ---- the device's constants (docs/physics.md) ---- */
+
+/* The velocity coefficient of a drilled hole: the jet's speed over the
+ * ideal sqrt(2 dP / rho) (0.97-0.99 for orifices and short tubes). */
+#define PLENUM_JET_CV 0.98
+
+/* N/m: the restoring force per metre of tip displacement of the rigid
+ * pendulum, (m_rod / 2 + m_tip) g / L for small swings. */
+double plenum_pendulum_stiffness(const plenum_pendulum *p, double gravity);
+/* kg: the mass at the tip that has the pendulum's moment of inertia about
+ * the pivot, m_rod / 3 + m_tip. */
+double plenum_pendulum_effective_mass(const plenum_pendulum *p);
+/* The jet coefficient C of F = C A dP, the lateral force of one hole's jet
+ * on the cone: from a calibration when the design has one, else derived
+ * from the jet's momentum flux, 2 Cd Cv sin(a) cos(a) for half-angle a
+ * (the paper's 2 sin(a) takes Cd = Cv = 1 and the jet turned wholly along
+ * the cone). */
+double plenum_jet_coefficient(const plenum_design *d);
+/* Pa above ambient: the most the supply holds through the design's holes
+ * (the valve open), or a regulated supply's pressure. */
+double plenum_design_max_pressure(const plenum_design *d);
+/* The quality factor Q of a calibrated design's ring-down (amplitude halved
+ * in N full swings: Q^2 = (pi N / ln 2)^2 + 1/4), or 0 when it has none. */
+double plenum_design_quality(const plenum_design *d);
+/* kappa = F / (k r_cone) of the design's mean hole at dP Pa above ambient:
+ * the jet's push over the pendulum's pull at one cone radius, the number
+ * that governs the motion. */
+double plenum_design_kappa(const plenum_design *d, double dp);
 
 typedef struct plenum_model plenum_model;
 
@@ -50,7 +83,7 @@ typedef struct {
 	int id;          /* the design's hole id */
 	double x, y;     /* m */
 	double diameter; /* m, from the drill table */
-	double force;    /* N, F = 2 A (P_plenum - P_ambient) sin(half angle) */
+	double force;    /* N, F = C A (P_plenum - P_ambient), plenum_jet_coefficient */
 } plenum_model_hole;
 
 /* Builds the model of design d (opts may be NULL for the defaults).  The
@@ -66,9 +99,10 @@ size_t plenum_model_nholes(const plenum_model *m);
 /* Hole i (0 <= i < nholes) in the canonical order. */
 plenum_model_hole plenum_model_get_hole(const plenum_model *m, size_t i);
 double plenum_model_cone_radius(const plenum_model *m);   /* m */
-double plenum_model_mass(const plenum_model *m);          /* kg */
-double plenum_model_omega(const plenum_model *m);         /* rad/s, sqrt(g / L) */
-double plenum_model_period(const plenum_model *m);        /* s, 2 pi sqrt(L / g) */
+double plenum_model_mass(const plenum_model *m);          /* kg, effective at the tip */
+double plenum_model_stiffness(const plenum_model *m);     /* N/m */
+double plenum_model_omega(const plenum_model *m);         /* rad/s, sqrt(k / m) */
+double plenum_model_period(const plenum_model *m);        /* s, 2 pi / omega */
 double plenum_model_plenum_pressure(const plenum_model *m); /* Pa absolute */
 double plenum_model_damping_rate(const plenum_model *m);  /* 1/s, omega / Q or 0 */
 

@@ -15,7 +15,7 @@ typedef enum {
 	PLENUM_QTY_LENGTH,    /* m, cm, mm, in */
 	PLENUM_QTY_ANGLE,     /* deg, rad */
 	PLENUM_QTY_MASS,      /* g, kg */
-	PLENUM_QTY_PRESSURE,  /* Pa, kPa */
+	PLENUM_QTY_PRESSURE,  /* Pa, kPa, mmH2O, inH2O */
 	PLENUM_QTY_DENSITY,   /* kg/m3 */
 	PLENUM_QTY_ACCEL,     /* m/s2 */
 	PLENUM_QTY_FLOW,      /* m3/s, l/min, cfm */

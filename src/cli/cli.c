@@ -89,6 +89,35 @@ int cli_uint(const char *cmd, const char *opt, const char *text, unsigned long l
 	return 0;
 }
 
+int cli_pressure(const char *cmd, const char *text, double *out)
+{
+	if (cli_qty(cmd, "--pressure", text, PLENUM_QTY_PRESSURE, out))
+		return 1;
+	if (!(*out >= 0.0) || *out > 1e7) {
+		cli_usage(cmd, "--pressure must be between 0 and 10MPa above ambient");
+		return 1;
+	}
+	return 0;
+}
+
+void cli_print_calibration(FILE *f, const char *label, const plenum_design *d)
+{
+	const plenum_calibration *c = &d->calibration;
+	double cj = plenum_jet_coefficient(d), q = plenum_design_quality(d);
+	if (!c->present) {
+		fprintf(f, "%sno: jet coefficient %.3f derived (discharge %.2f), %s\n", label, cj,
+		        d->air.discharge, "no damping measured (plenum calibrate)");
+		return;
+	}
+	fprintf(f, "%syes: #%d hole at %.1f Pa (%.1f mmH2O) deflects the tip %.2f mm: "
+	        "jet coefficient %.3f", label, c->drill, c->pressure, c->pressure / 9.80665,
+	        c->deflection * 1e3, cj);
+	if (q > 0)
+		fprintf(f, "; amplitude halves in %g swings: Q %.1f\n", c->halving, q);
+	else
+		fprintf(f, "; no ring-down measured\n");
+}
+
 int cli_seed(const char *cmd, const char *text, uint64_t *out)
 {
 	unsigned long long v;

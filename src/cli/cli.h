@@ -34,6 +34,10 @@ int cli_qty_pair(const char *cmd, const char *opt, const char *text, plenum_quan
 int cli_uint(const char *cmd, const char *opt, const char *text, unsigned long long max,
              unsigned long long *out);
 int cli_seed(const char *cmd, const char *text, uint64_t *out);
+/* A valve setting above ambient (Pa, kPa, mmH2O, inH2O), 0 to 10 MPa. */
+int cli_pressure(const char *cmd, const char *text, double *out);
+/* "LABEL yes: ..." or "LABEL no ..." for the design's calibration. */
+void cli_print_calibration(FILE *f, const char *label, const plenum_design *d);
 int cli_number(const char *cmd, const char *opt, const char *text, double *out);
 
 /* --svg-origin, taken from the arguments of any command by main(). */

@@ -11,14 +11,19 @@ static void help(void)
 {
 	printf("usage: plenum evaluate DESIGN... [--releases K] [--duration DUR] [--dt DUR]\n"
 	       "                       [--seed N] [--stream N] [--threads N] [--model NAME]\n"
-	       "                       [--reference] [--baseline N] [--baseline-seed S] [--json]\n\n"
+	       "                       [--reference] [--pressure P] [--tolerances]\n"
+	       "                       [--baseline N] [--baseline-seed S] [--json]\n\n"
 	       "Scores how chaotically the pendulum's tip covers each design's array: J, the\n"
 	       "chaotic coverage in [0, 1], is the mean over K releases from rest at seeded\n"
-	       "points of the array region of (fraction of the energetically reachable disc\n"
+	       "points of the array region of (fraction of the energetically reachable cells\n"
 	       "visited) x (a chaos weight from the largest Lyapunov exponent); see\n"
-	       "docs/objective.md.  Also reports the visits' entropy, the mean Lyapunov\n"
-	       "exponent, the 0-1 test's K, the chaotic and free-swing fractions and the\n"
-	       "plenum pressure (derived from the holes for a flow supply).\n\n"
+	       "docs/objective.md.  A compressor behind a valve (supply=\"flow\") is scored\n"
+	       "at each setting of its valve curve up to what it holds through the holes,\n"
+	       "and J is the best setting's, averaged over a band of a factor sqrt(2)\n"
+	       "either side of it; that setting is recommended, in Pa and mm of water.\n"
+	       "Also reports the visits' entropy, the mean Lyapunov exponent, the 0-1\n"
+	       "test's K, the chaotic and free-swing fractions, kappa (jet over spring at\n"
+	       "one cone radius) and whether the design is calibrated.\n\n"
 	       "  --releases K     release points per design (default %u)\n"
 	       "  --duration DUR   simulated time per release (default %gs)\n"
 	       "  --dt DUR         integration step (default %gms; 50ms for --model paper)\n"
@@ -30,6 +35,12 @@ static void help(void)
 	       "  --model NAME     physical (default) or paper (the paper's program)\n"
 	       "  --reference      integrate through the plain scalar loop over every hole\n"
 	       "                   (slower; the results are bit-identical)\n"
+	       "  --pressure P     score at this one setting, above ambient (Pa, kPa,\n"
+	       "                   mmH2O or inH2O) instead of over the valve curve\n"
+	       "  --tolerances     also score 16 devices built within the builder's errors\n"
+	       "                   (holes +-0.2mm, length +-2%%, cone radius +-2mm, discharge\n"
+	       "                   0.6-0.8, mass +-10%%), each at its own best setting, and\n"
+	       "                   report the spread of J\n"
 	       "  --baseline N     also score N random layouts with the design's hole count,\n"
 	       "                   region, spacing and drill range, on the same releases, and\n"
 	       "                   report the design's percentile among them and their median\n"
@@ -86,6 +97,7 @@ typedef struct {
 	const plenum_eval_result *r;
 	const plenum_eval_options *o;
 	const baseline *b;
+	const plenum_tolerance_result *t; /* samples 0 when not asked */
 } report;
 
 static int cmp_double(const void *pa, const void *pb)
@@ -172,6 +184,25 @@ static void print_json(const report *p)
 	json_number(r->free_swing_fraction);
 	fputs(",\"plenum_pressure_pa\":", stdout);
 	json_number(r->plenum_pressure);
+	fputs(",\"max_pressure_pa\":", stdout);
+	json_number(r->max_pressure);
+	fputs(",\"recommended_pressure_pa\":", stdout);
+	json_number(r->recommended_pressure);
+	fputs(",\"recommended_mm_h2o\":", stdout);
+	json_number(r->recommended_pressure / 9.80665);
+	fputs(",\"kappa\":", stdout);
+	json_number(r->kappa);
+	fputs(",\"valve_curve\":[", stdout);
+	for (unsigned k = 0; k < r->valve_points; k++) {
+		fputs(k ? ",[" : "[", stdout);
+		json_number(r->valve_pressure[k]);
+		putchar(',');
+		json_number(r->valve_j[k]);
+		putchar(']');
+	}
+	fputs("],\"jet_coefficient\":", stdout);
+	json_number(plenum_jet_coefficient(p->d));
+	printf(",\"calibrated\":%s", p->d->calibration.present ? "true" : "false");
 	printf(",\"supply\":\"%s\",\"model\":\"%s\",\"releases\":%u,\"duration_s\":",
 	       plenum_supply_to_string(p->d->air.supply), plenum_model_kind_to_string(p->o->model),
 	       r->releases);
@@ -180,6 +211,24 @@ static void print_json(const report *p)
 	json_number(r->dt);
 	printf(",\"seed\":%llu,\"stream\":%llu,\"steps\":%llu", (unsigned long long)r->seed,
 	       (unsigned long long)r->stream, (unsigned long long)r->steps);
+	if (p->t->samples) {
+		fputs(",\"tolerances\":{\"samples\":", stdout);
+		printf("%u,\"mean\":", p->t->samples);
+		json_number(p->t->mean);
+		fputs(",\"sd\":", stdout);
+		json_number(p->t->sd);
+		fputs(",\"min\":", stdout);
+		json_number(p->t->min);
+		fputs(",\"q25\":", stdout);
+		json_number(p->t->q25);
+		fputs(",\"median\":", stdout);
+		json_number(p->t->median);
+		fputs(",\"q75\":", stdout);
+		json_number(p->t->q75);
+		fputs(",\"max\":", stdout);
+		json_number(p->t->max);
+		putchar('}');
+	}
 	if (p->b->n) {
 		fputs(",\"baseline_percentile\":", stdout);
 		json_number(p->b->percentile);
@@ -209,14 +258,23 @@ static void print_table(const report *p, int first)
 			printf("                   ... and %zu more\n", p->v->count - 20);
 	}
 	printf("holes              %zu\n", d->nholes);
+	cli_print_calibration(stdout, "calibrated         ", d);
 	if (d->air.supply == PLENUM_SUPPLY_FLOW)
-		printf("plenum pressure    %.1f Pa (%.1f Pa above ambient, from a flow of %.2f l/min)\n",
-		       r->plenum_pressure, r->plenum_pressure - d->air.ambient_pressure,
-		       d->air.flow * 60000.0);
+		printf("supply             %.2f l/min (%.2f cfm) behind a valve: at most %.1f Pa "
+		       "above ambient through these holes\n",
+		       d->air.flow * 60000.0, d->air.flow * 60.0 / 0.028316846592, r->max_pressure);
 	else
-		printf("plenum pressure    %.1f Pa (%.1f Pa above ambient)\n", r->plenum_pressure,
-		       r->plenum_pressure - d->air.ambient_pressure);
-	printf("objective J        %.4f\n", r->objective);
+		printf("supply             regulated at %.1f Pa above ambient\n", r->max_pressure);
+	if (r->valve_points > 1) {
+		printf("valve curve        ");
+		for (unsigned k = 0; k < r->valve_points; k++)
+			printf("%s%.0f Pa: %.3f", k ? ", " : "", r->valve_pressure[k], r->valve_j[k]);
+		putchar('\n');
+	}
+	printf("recommended        %.1f Pa above ambient (%.1f mmH2O), kappa %.2f\n",
+	       r->recommended_pressure, r->recommended_pressure / 9.80665, r->kappa);
+	printf("objective J        %.4f%s\n", r->objective,
+	       r->valve_points > 1 ? " (the band's mean about the recommended setting)" : "");
 	printf("coverage           %.4f\n", r->coverage);
 	printf("entropy            %.4f\n", r->entropy);
 	printf("lyapunov           %.4f 1/s\n", r->lyapunov);
@@ -229,6 +287,10 @@ static void print_table(const report *p, int first)
 	       plenum_format_in(buf, sizeof buf, r->dt, PLENUM_QTY_DURATION, "ms"),
 	       (unsigned long long)r->seed, (unsigned long long)r->stream,
 	       plenum_model_kind_to_string(p->o->model));
+	if (p->t->samples)
+		printf("tolerances         J over %u built devices: mean %.4f, sd %.4f, "
+		       "min %.4f, median %.4f, max %.4f\n",
+		       p->t->samples, p->t->mean, p->t->sd, p->t->min, p->t->median, p->t->max);
 	if (p->b->n)
 		printf("verdict            better than %.0f %% of %u random layouts "
 		       "(their median J %.4f)\n",
@@ -249,10 +311,12 @@ int cmd_evaluate(int argc, char **argv)
 		{"json", no_argument, NULL, 'J'},
 		{"baseline", required_argument, NULL, 'B'},
 		{"baseline-seed", required_argument, NULL, 'b'},
+		{"pressure", required_argument, NULL, 'p'},
+		{"tolerances", no_argument, NULL, 'T'},
 		{"help", no_argument, NULL, 'h'},
 		{NULL, 0, NULL, 0}};
 	plenum_eval_options eo = PLENUM_EVAL_OPTIONS_INIT;
-	int json = 0, have_dt = 0, c;
+	int json = 0, have_dt = 0, tolerances = 0, c;
 	unsigned nbase = 0;
 	uint64_t base_seed = 1;
 	unsigned long long v;
@@ -301,6 +365,11 @@ int cmd_evaluate(int argc, char **argv)
 				return cli_usage("evaluate", "--model: %s", plenum_error_message());
 			break;
 		case 'r': eo.reference = 1; break;
+		case 'p':
+			if (cli_pressure("evaluate", optarg, &eo.pressure))
+				return CLI_USAGE;
+			break;
+		case 'T': tolerances = 1; break;
 		case 'J': json = 1; break;
 		case 'B':
 			if (cli_uint("evaluate", "--baseline", optarg, 100000, &v))
@@ -340,13 +409,21 @@ int cmd_evaluate(int argc, char **argv)
 			status = CLI_FAIL;
 		} else {
 			baseline b = {0, 0, 0};
+			plenum_tolerance_result t = {0};
+			if (tolerances && plenum_evaluate_tolerances(&t, &d, &eo, NULL) < 0) {
+				cli_error("%s: tolerances: %s", path, plenum_error_message());
+				status = CLI_FAIL;
+				plenum_violations_free(&viol);
+				plenum_design_free(&d);
+				continue;
+			}
 			if (nbase && score_baseline(&b, &d, &r, &eo, nbase, base_seed, path) != CLI_OK) {
 				status = CLI_FAIL;
 				plenum_violations_free(&viol);
 				plenum_design_free(&d);
 				continue;
 			}
-			report p = {path, &d, &viol, &r, &eo, &b};
+			report p = {path, &d, &viol, &r, &eo, &b, &t};
 			if (json)
 				print_json(&p);
 			else
