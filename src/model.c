@@ -83,6 +83,43 @@ double plenum_design_quality(const plenum_design *d)
 	return sqrt(q * q + 0.25);
 }
 
+int plenum_design_calibrate(plenum_design *d, const plenum_calibration *c)
+{
+	double dia = plenum_drill_diameter(c->drill);
+	if (!(dia > 0.0))
+		return plenum_error(PLENUM_EINPUT, "#%d is not a number drill (#1-#80)", c->drill);
+	if (!isfinite(c->pressure) || !(c->pressure > 0.0) || c->pressure > 1e7)
+		return plenum_error(PLENUM_EINPUT, "the manometer's pressure must be above ambient and "
+		                                   "below 10 MPa (it is %g Pa)", c->pressure);
+	if (!isfinite(c->halving) || c->halving < 0.0 || c->halving > 1e6)
+		return plenum_error(PLENUM_EINPUT, "the ring-down must halve in a positive number of "
+		                                   "swings (got %g)", c->halving);
+	if (c->halving > 0.0 && c->halving < 0.5)
+		return plenum_error(PLENUM_EINPUT, "an amplitude that halves in %g swings is "
+		                                   "overdamped, not a ring-down", c->halving);
+	double rc = d->pendulum.cone_radius;
+	if (!isfinite(c->deflection) || !(c->deflection > 0.0))
+		return plenum_error(PLENUM_EINPUT, "the deflection must be positive (it is %g mm)",
+		                    c->deflection * 1e3);
+	if (!(c->deflection < rc))
+		return plenum_error(PLENUM_EINPUT, "a deflection of %.2f mm cannot come from the jet: "
+		                    "the tip feels the jet only within the cone radius (%.1f mm), so "
+		                    "it settles closer than that or swings off the hole; check that "
+		                    "the open hole sits under the rest point",
+		                    c->deflection * 1e3, rc * 1e3);
+	double k = plenum_pendulum_stiffness(&d->pendulum, d->air.gravity);
+	double area = M_PI * dia * dia / 4.0;
+	double cj = k * c->deflection / (area * c->pressure);
+	if (!(cj <= 2.0))
+		return plenum_error(PLENUM_EINPUT, "a deflection of %.2f mm at %.1f Pa over a #%d hole "
+		                    "needs a jet coefficient of %.2f, more than the 2 of the jet's whole "
+		                    "momentum flux turned sideways; check the pressure's unit and the "
+		                    "pendulum's mass", c->deflection * 1e3, c->pressure, c->drill, cj);
+	d->calibration = *c;
+	d->calibration.present = 1;
+	return 0;
+}
+
 double plenum_design_kappa(const plenum_design *d, double dp)
 {
 	if (d->nholes == 0)

@@ -71,6 +71,11 @@ double plenum_design_max_pressure(const plenum_design *d);
 /* The quality factor Q of a calibrated design's ring-down (amplitude halved
  * in N full swings: Q^2 = (pi N / ln 2)^2 + 1/4), or 0 when it has none. */
 double plenum_design_quality(const plenum_design *d);
+/* Records calibration c in d after checking that the model can produce
+ * it: the deflection must lie inside the cone radius, and the jet
+ * coefficient it implies, k d / (A dP), at most 2 (the jet's whole
+ * momentum flux turned sideways).  Fails with PLENUM_EINPUT saying why. */
+int plenum_design_calibrate(plenum_design *d, const plenum_calibration *c);
 /* kappa = F / (k r_cone) of the design's mean hole at dP Pa above ambient:
  * the jet's push over the pendulum's pull at one cone radius, the number
  * that governs the motion. */

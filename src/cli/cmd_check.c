@@ -1,6 +1,7 @@
 /* src/cli/cmd_check.c: `plenum check`, every rule a design can break, each
  * on its own line with the holes, the amounts and a way out. */
 #include <getopt.h>
+#include <limits.h>
 #include <stdio.h>
 #include <string.h>
 #include "cli.h"
@@ -67,10 +68,14 @@ int cmd_check(int argc, char **argv)
 		}
 		if (d.air.supply == PLENUM_SUPPLY_FLOW) {
 			double p = plenum_design_plenum_pressure(&d);
-			printf("%s: plenum pressure %.1f Pa (%.1f Pa above ambient) with the air flow "
-			       "%.2f l/min through these holes\n",
-			       path, p, p - d.air.ambient_pressure, d.air.flow * 60000);
+			printf("%s: the valve open gives %.1f Pa above ambient (%.1f mmH2O) with the air "
+			       "flow %.2f l/min through these holes\n",
+			       path, p - d.air.ambient_pressure, (p - d.air.ambient_pressure) / 9.80665,
+			       d.air.flow * 60000);
 		}
+		char label[PATH_MAX + 32];
+		snprintf(label, sizeof label, "%s: calibrated ", path);
+		cli_print_calibration(stdout, label, &d);
 		plenum_violations_free(&v);
 		plenum_design_free(&d);
 	}

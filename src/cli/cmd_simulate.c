@@ -15,7 +15,7 @@ static void help(void)
 {
 	printf("usage: plenum simulate DESIGN [--start X,Y] [--velocity VX,VY] [--duration DUR]\n"
 	       "                       [--dt DUR] [--sample DUR] [--model physical|paper]\n"
-	       "                       [--damping Q] [--seed N] [--compare DX,DY]\n"
+	       "                       [--damping Q] [--pressure P] [--seed N] [--compare DX,DY]\n"
 	       "                       [--format FMT] -o OUT\n\n"
 	       "Simulates the pendulum's tip over DESIGN and writes the trajectory to OUT, in\n"
 	       "the format of its extension (or --format):\n"
@@ -39,7 +39,11 @@ static void help(void)
 	       "  --model NAME       physical (default: jets push the cone away, velocity\n"
 	       "                     Verlet with located cone crossings) or paper (the\n"
 	       "                     paper's program: force toward the hole, its scheme)\n"
-	       "  --damping Q        linear damping of quality factor Q (default none)\n"
+	       "  --damping Q        linear damping of quality factor Q (default: the design's\n"
+	       "                     calibrated ring-down, else none; 0 for none)\n"
+	       "  --pressure P       the valve's setting above ambient (Pa, kPa, mmH2O or\n"
+	       "                     inH2O; default: a regulated supply's pressure, or the\n"
+	       "                     valve open; plenum evaluate recommends one)\n"
 	       "  --seed N           seed of the random release point (default 1)\n"
 	       "  --compare DX,DY    also run from the start offset by (DX, DY), e.g.\n"
 	       "                     1e-7m,1e-7m; stderr tells when the tips first part by\n"
@@ -278,6 +282,7 @@ int cmd_simulate(int argc, char **argv)
 		{"sample", required_argument, NULL, 'p'},
 		{"model", required_argument, NULL, 'm'},
 		{"damping", required_argument, NULL, 'q'},
+		{"pressure", required_argument, NULL, 'P'},
 		{"seed", required_argument, NULL, 's'},
 		{"compare", required_argument, NULL, 'c'},
 		{"format", required_argument, NULL, 'f'},
@@ -286,7 +291,7 @@ int cmd_simulate(int argc, char **argv)
 		{NULL, 0, NULL, 0}};
 	plenum_run_options ro = PLENUM_RUN_OPTIONS_INIT;
 	plenum_model_options mo = PLENUM_MODEL_OPTIONS_INIT;
-	int have_start = 0, have_compare = 0, have_format = 0, have_sample = 0;
+	int have_start = 0, have_compare = 0, have_format = 0, have_sample = 0, have_damping = 0;
 	double cdx = 0, cdy = 0;
 	uint64_t seed = 1;
 	out_format fmt = OUT_TSV;
@@ -342,8 +347,14 @@ int cmd_simulate(int argc, char **argv)
 		case 'q':
 			if (cli_number("simulate", "--damping", optarg, &mo.damping_q))
 				return CLI_USAGE;
-			if (!(mo.damping_q > 0))
-				return cli_usage("simulate", "--damping: the quality factor Q must be positive");
+			if (!(mo.damping_q >= 0))
+				return cli_usage("simulate", "--damping: the quality factor Q must be positive "
+				                             "(0 for none)");
+			have_damping = 1;
+			break;
+		case 'P':
+			if (cli_pressure("simulate", optarg, &mo.pressure))
+				return CLI_USAGE;
 			break;
 		case 's':
 			if (cli_seed("simulate", optarg, &seed))
@@ -399,6 +410,11 @@ int cmd_simulate(int argc, char **argv)
 	plenum_stop why;
 	if (cli_load_design(argv[optind], &d, NULL) != CLI_OK)
 		goto done;
+	if (!have_damping)
+		mo.damping_q = plenum_design_quality(&d);
+	if (mo.pressure < 0 && d.air.supply == PLENUM_SUPPLY_FLOW && mo.kind == PLENUM_MODEL_PHYSICAL)
+		cli_error("valve open: %.1f Pa above ambient (--pressure sets another; plenum evaluate "
+		          "recommends one)", plenum_design_max_pressure(&d));
 	if (plenum_model_new(&m, &d, &mo) < 0) {
 		cli_error("%s: %s", argv[optind], plenum_error_message());
 		goto done;
