@@ -2,7 +2,7 @@
 <design xmlns="urn:plenum:design:1" name="paper-simulation" date="2026-12-14">
   <sheet width="600mm" height="600mm" thickness="3.175mm" material="polycarbonate"/>
   <array shape="disc" radius="250mm" min-spacing="50mm" drills="#40-#25"/>
-  <pendulum length="445mm" mass="9g" cone-radius="19mm" cone-half-angle="30deg"/>
+  <pendulum length="445mm" mass="9g" rod-mass="0g" cone-radius="19mm" cone-half-angle="30deg"/>
   <air supply="pressure" plenum-pressure="102500Pa" ambient-pressure="101000Pa" density="1.225kg/m3" gravity="9.8m/s2"/>
   <holes>
     <hole id="1" x="59.26684354930443mm" y="-117.53330136047295mm" drill="#28"/>

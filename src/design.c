@@ -66,7 +66,7 @@ void plenum_design_init(plenum_design *d)
 	d->pendulum.mass = 0.009;
 	d->pendulum.cone_radius = 0.019;
 	d->pendulum.cone_half_angle = 30 * PI / 180;
-	d->pendulum.rod_mass = d->pendulum.mass * PLENUM_ROD_FRACTION;
+	d->pendulum.rod_mass = PLENUM_ROD_MASS_DEFAULT(d->pendulum.mass);
 	/* The built device: the paper's compressor of about 3 cfm behind a
 	 * valve, so the plenum pressure is a setting up to what the holes let
 	 * the compressor hold. */
@@ -345,7 +345,7 @@ static int validate_parameters(const plenum_design *d, plenum_violations *v)
 	rc |= check_positive(v, d->pendulum.length, "pendulum length", "m", 1);
 	rc |= check_positive(v, d->pendulum.mass, "pendulum mass", "kg", 1);
 	double rm = d->pendulum.rod_mass;
-	if (!isfinite(rm) || rm < 0 || (isfinite(d->pendulum.mass) && rm > d->pendulum.mass))
+	if (!isfinite(rm) || rm < 0 || (d->pendulum.mass > 0 && isfinite(d->pendulum.mass) && rm > d->pendulum.mass))
 		rc |= add_violation(v, PLENUM_VIOLATION_PARAMETER, 0, 0, rm,
 		                    "rod mass (%g g) must lie between 0 and the pendulum's mass (%g g)",
 		                    rm * 1e3, d->pendulum.mass * 1e3);

@@ -163,7 +163,7 @@ static int read_rod_mass(const reader *r, plenum_pendulum *p)
 {
 	xmlChar *v = xmlGetNoNsProp(r->node, (const xmlChar *)"rod-mass");
 	if (!v) {
-		p->rod_mass = p->mass * PLENUM_ROD_FRACTION;
+		p->rod_mass = PLENUM_ROD_MASS_DEFAULT(p->mass);
 		return 0;
 	}
 	xmlFree(v);

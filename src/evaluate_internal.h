@@ -26,8 +26,6 @@ typedef struct {
 	plenum_coverage cov[PLENUM_EVAL_BATCH];
 	double *phi[PLENUM_EVAL_BATCH];
 	size_t phicap[PLENUM_EVAL_BATCH];
-	uint32_t *queue; /* the reachable cells' flood fill */
-	size_t qcap;
 } plenum_eval_scratch;
 
 void plenum_eval_scratch_init(plenum_eval_scratch *sc);

@@ -36,70 +36,7 @@ void plenum_eval_scratch_free(plenum_eval_scratch *sc)
 		plenum_coverage_free(&sc->cov[i]);
 		free(sc->phi[i]);
 	}
-	free(sc->queue);
 	memset(sc, 0, sizeof *sc);
-}
-
-/* Keeps as reachable only the cells of c that a release of energy e from
- * (x0, y0) can reach: those where the potential at the centre, a corner or
- * an edge's midpoint is at most e, joined to the release's cell through
- * such cells.  A jet's hill the release cannot climb, and what lies behind
- * it, is then not counted as missed (docs/objective.md). */
-static int restrict_to_energy(plenum_coverage *c, const plenum_model *m, double e, double x0,
-                              double y0, plenum_eval_scratch *sc)
-{
-	size_t side = (size_t)c->side, n = side * side;
-	if (n > sc->qcap) {
-		uint32_t *q = realloc(sc->queue, n * sizeof *q);
-		if (!q)
-			return plenum_error(PLENUM_ENOMEM, "out of memory");
-		sc->queue = q;
-		sc->qcap = n;
-	}
-	double half = 0.5 * (double)side * c->cell, cell = c->cell;
-	/* A hair above e, so that the release's own point, at exactly e, and
-	 * rounding in the potential never shut a cell the tip can enter. */
-	double lim = e + 1e-9 * fabs(e) + 1e-18;
-	/* inside: 1 candidate (in the disc), 2 candidate under the energy, 3
-	 * reached. */
-	for (size_t i = 0; i < n; i++) {
-		if (!c->inside[i])
-			continue;
-		double cx = -half + ((double)(i % side) + 0.5) * cell;
-		double cy = -half + ((double)(i / side) + 0.5) * cell;
-		int low = 0;
-		for (int k = 0; k < 9 && !low; k++) {
-			double px = cx + 0.5 * cell * (double)(k % 3 - 1);
-			double py = cy + 0.5 * cell * (double)(k / 3 - 1);
-			low = plenum_model_potential(m, px, py) <= lim;
-		}
-		c->inside[i] = (uint8_t)(low ? 2 : 1);
-	}
-	double fx = (x0 + half) / cell, fy = (y0 + half) / cell;
-	size_t head = 0, tail = 0;
-	if (fx >= 0.0 && fy >= 0.0 && fx < (double)side && fy < (double)side) {
-		size_t s0 = (size_t)fy * side + (size_t)fx;
-		if (c->inside[s0]) {
-			c->inside[s0] = 3;
-			sc->queue[tail++] = (uint32_t)s0;
-		}
-	}
-	while (head < tail) {
-		size_t i = sc->queue[head++], ix = i % side, iy = i / side;
-		size_t nb[4] = {ix > 0 ? i - 1 : n, ix + 1 < side ? i + 1 : n, iy > 0 ? i - side : n,
-		                iy + 1 < side ? i + side : n};
-		for (int k = 0; k < 4; k++)
-			if (nb[k] < n && c->inside[nb[k]] == 2) {
-				c->inside[nb[k]] = 3;
-				sc->queue[tail++] = (uint32_t)nb[k];
-			}
-	}
-	c->reachable = 0;
-	for (size_t i = 0; i < n; i++) {
-		c->inside[i] = c->inside[i] == 3;
-		c->reachable += c->inside[i];
-	}
-	return 0;
 }
 
 /* ---- a batch's schedule ---- */
@@ -910,9 +847,6 @@ int plenum_eval_run_batch_(plenum_eval_release *rel, unsigned count, uint64_t *s
 		                                                0.5 * m->rc * PLENUM_J_CELL,
 		                               m->rc * PLENUM_J_CELL);
 		if (rc < 0)
-			return rc;
-		if (m->kind == PLENUM_MODEL_PHYSICAL &&
-		    (rc = restrict_to_energy(&sc->cov[r], m, e, a->x, a->y, sc)) < 0)
 			return rc;
 		plenum_lyapunov_start(&ly[r], PLENUM_J_D0, m, integ, a, b);
 		acted[2 * r] = a->sig != 0;

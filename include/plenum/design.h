@@ -48,20 +48,21 @@ typedef struct {
 	double cone_radius;     /* m, 0.019 */
 	double cone_half_angle; /* rad, 30 deg */
 	/* kg, the part of mass spread evenly along the rod (the rest sits at
-	 * the tip), PLENUM_ROD_FRACTION of mass by default: 0.006 */
+	 * the tip), by default two thirds of mass: 0.006 */
 	double rod_mass;
 } plenum_pendulum;
-/* The default rod's share of the pendulum's mass (docs/physics.md). */
-#define PLENUM_ROD_FRACTION (2.0 / 3.0)
+/* The default rod mass: two thirds of the whole, written so that 9 g gives
+ * 6 g to the bit. */
+#define PLENUM_ROD_MASS_DEFAULT(mass) ((mass) - (mass) / 3.0)
 
 typedef struct {
-	plenum_supply supply;    /* PLENUM_SUPPLY_PRESSURE (the paper's model) */
-	double plenum_pressure;  /* Pa absolute, 102500; with a flow supply it is derived */
+	plenum_supply supply;    /* PLENUM_SUPPLY_FLOW: the paper's compressor behind a valve */
+	double plenum_pressure;  /* Pa absolute, a regulated supply's, 102500 */
 	double ambient_pressure; /* Pa, 101000 */
 	double density;          /* kg/m^3, 1.225 */
 	double gravity;          /* m/s^2, 9.8 */
 	double flow;             /* m^3/s, flow supply only; 3 cfm = 1.416e-3 */
-	double discharge;        /* orifice discharge coefficient, 0.6 */
+	double discharge;        /* the holes' discharge coefficient, 0.6 (orifice flow, jet force) */
 } plenum_air;
 
 /* Two bench measurements that fix the jet's strength and the damping

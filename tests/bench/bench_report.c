@@ -1,5 +1,5 @@
 /* tests/bench/bench_report.c: the wall time of the default report of
- * designs/default.xml (what `plenum report designs/default.xml -o r.pdf`
+ * designs/default-regulated.xml (what `plenum report designs/default-regulated.xml -o r.pdf`
  * does: every run, 100 000 s for fig. 9 among them, then the PDF), on the
  * machine's cores.  The target is under 10 s on 2 cores.  Best of two. */
 #define _GNU_SOURCE /* clock_gettime */
@@ -21,7 +21,7 @@ int main(void)
 	double best = 1e30, best_runs = 0.0, best_pdf = 0.0;
 	size_t bytes = 0, pages = 0;
 	int rc = 1;
-	if (plenum_design_load(&d, "designs/default.xml", NULL) < 0) {
+	if (plenum_design_load(&d, "designs/default-regulated.xml", NULL) < 0) {
 		fprintf(stderr, "bench_report: %s\n", plenum_error_message());
 		goto done;
 	}
@@ -51,7 +51,7 @@ int main(void)
 		plenum_report_free(r);
 	}
 	double steps = o.long_duration / PLENUM_EVAL_DT;
-	printf("report of designs/default.xml, defaults (%g s run, %g s long run), %u cores:\n",
+	printf("report of designs/default-regulated.xml, defaults (%g s run, %g s long run), %u cores:\n",
 	       o.duration, o.long_duration, plenum_cpu_count());
 	printf("  runs          %.2f s (the long run alone: %.3g steps, %.1f M steps/s at best)\n",
 	       best_runs, steps, steps / best_runs / 1e6);

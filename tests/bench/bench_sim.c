@@ -1,5 +1,5 @@
 /* tests/bench/bench_sim.c: integration throughput on the objective's
- * workload (designs/default.xml at evaluate's defaults: every release and
+ * workload (designs/default-regulated.xml at evaluate's defaults: every release and
  * its Benettin shadow count as steps), through the batched AVX2 lanes and
  * through the plain scalar loop over every hole, on one thread, per second
  * of the process's CPU time (so that other work on the machine does not
@@ -39,7 +39,7 @@ static double timed(const plenum_design *d, const plenum_eval_options *o, plenum
 
 int main(int argc, char **argv)
 {
-	const char *path = argc > 1 ? argv[1] : "designs/default.xml";
+	const char *path = argc > 1 ? argv[1] : "designs/default-regulated.xml";
 	plenum_design d;
 	if (plenum_design_load(&d, path, NULL) < 0) {
 		fprintf(stderr, "bench_sim: %s\n", plenum_error_message());

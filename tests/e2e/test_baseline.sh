@@ -8,7 +8,7 @@ EV="--releases 16 --duration 10s --threads 2"
 json_key() { sed -n "s/.*\"$1\":\([^,}]*\).*/\1/p" "$2"; }
 
 begin baseline_json_keys
-run evaluate "$ROOT/designs/default.xml" $EV --baseline 4 --json
+run evaluate "$ROOT/designs/default-regulated.xml" $EV --baseline 4 --json
 expect_status 0
 expect_out '"baseline_n":4'
 grep -q '"baseline_percentile":' "$T/out" || fail "no baseline_percentile"
@@ -16,7 +16,7 @@ grep -q '"baseline_median":' "$T/out" || fail "no baseline_median"
 end
 
 begin baseline_table_verdict
-run evaluate "$ROOT/designs/default.xml" $EV --baseline 4
+run evaluate "$ROOT/designs/default-regulated.xml" $EV --baseline 4
 expect_status 0
 expect_out 'random layouts (their median J'
 grep -Eq '^verdict +better than [0-9]+ % of 4 random layouts' "$T/out" || fail "no verdict line: $(cat "$T/out")"
@@ -29,7 +29,7 @@ begin baseline_percentile_known
 best=0
 bestj=-1
 for s in 11 12 13 14 15 16 17 18 19 20; do
-	"$PLENUM" random --base "$ROOT/designs/default.xml" -n 20 --seed $s -o "$T/r$s.xml" 2>/dev/null
+	"$PLENUM" random --base "$ROOT/designs/default-regulated.xml" -n 20 --seed $s -o "$T/r$s.xml" 2>/dev/null
 	"$PLENUM" evaluate "$T/r$s.xml" $EV --json > "$T/r$s.json"
 	j=$(json_key objective "$T/r$s.json")
 	echo "$s $j" >> "$T/all.txt"
@@ -62,9 +62,9 @@ near "$(json_key baseline_median "$T/out")" "$(json_key objective "$T/out")" 0 |
 end
 
 begin baseline_usage_errors
-run evaluate "$ROOT/designs/default.xml" --baseline 0
+run evaluate "$ROOT/designs/default-regulated.xml" --baseline 0
 expect_status 2
-run evaluate "$ROOT/designs/default.xml" --baseline many
+run evaluate "$ROOT/designs/default-regulated.xml" --baseline many
 expect_status 2
 end
 

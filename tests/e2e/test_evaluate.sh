@@ -6,7 +6,7 @@
 # near 0, and usage errors.
 . "$(dirname "$0")/lib.sh"
 
-DEF=$ROOT/designs/default.xml
+DEF=$ROOT/designs/default-regulated.xml
 cd "$T" || exit 1
 
 begin help
@@ -72,7 +72,7 @@ expect_out "valid              no: 1 violation"
 end
 
 begin flow-pressure
-run evaluate --releases 8 "$ROOT/designs/default-flow.xml"
+run evaluate --releases 8 "$ROOT/designs/default.xml"
 expect_status 0
 expect_out "plenum pressure    101"
 expect_out "from a flow of 84.95 l/min"

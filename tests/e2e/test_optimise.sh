@@ -11,7 +11,7 @@ tiny="--releases 3 --duration 10s --quiet"
 attr() { sed -n "s/.*<provenance.* $2=\"\([^\"]*\)\".*/\1/p" "$1"; }
 
 begin optimise_short_run_valid
-run optimise "$ROOT/designs/default.xml" --evals 10 $tiny --threads 1 -o "$T/a.xml"
+run optimise "$ROOT/designs/default-regulated.xml" --evals 10 $tiny --threads 1 -o "$T/a.xml"
 expect_status 0
 expect_out "J in-sample"
 expect_out "held-out"
@@ -38,18 +38,18 @@ near "$jev" "$jh" 1e-12 || fail "evaluate --stream 1 gives J $jev, the provenanc
 end
 
 begin optimise_same_seed_same_bytes
-run optimise "$ROOT/designs/default-flow.xml" --algorithm esch --evals 12 --seed 5 $tiny --threads 1 -o "$T/s1.xml"
+run optimise "$ROOT/designs/default.xml" --algorithm esch --evals 12 --seed 5 $tiny --threads 1 -o "$T/s1.xml"
 expect_status 0
-run optimise "$ROOT/designs/default-flow.xml" --algorithm esch --evals 12 --seed 5 $tiny --threads 2 -o "$T/s2.xml"
+run optimise "$ROOT/designs/default.xml" --algorithm esch --evals 12 --seed 5 $tiny --threads 2 -o "$T/s2.xml"
 expect_status 0
 cmp -s "$T/s1.xml" "$T/s2.xml" || fail "seed 5 on 1 and 2 threads gave different files"
-run optimise "$ROOT/designs/default-flow.xml" --algorithm esch --evals 12 --seed 6 $tiny --threads 2 -o "$T/s3.xml"
+run optimise "$ROOT/designs/default.xml" --algorithm esch --evals 12 --seed 6 $tiny --threads 2 -o "$T/s3.xml"
 ! cmp -s "$T/s1.xml" "$T/s3.xml" || fail "seeds 5 and 6 gave the same file"
 end
 
 begin optimise_checkpoint_and_sigint
 set +e
-"$PLENUM" optimise "$ROOT/designs/default.xml" --evals 1000000 $tiny --threads 1 \
+"$PLENUM" optimise "$ROOT/designs/default-regulated.xml" --evals 1000000 $tiny --threads 1 \
 	--log "$T/int.tsv" -o "$T/int.xml" > "$T/out" 2> "$T/err" &
 pid=$!
 # The best design so far reaches OUT within 30 s, while the search runs.
@@ -84,7 +84,7 @@ end
 
 begin optimise_sigint_at_once
 set +e
-"$PLENUM" optimise "$ROOT/designs/default.xml" --evals 1000000 $tiny -o "$T/now.xml" > "$T/out" 2> "$T/err" &
+"$PLENUM" optimise "$ROOT/designs/default-regulated.xml" --evals 1000000 $tiny -o "$T/now.xml" > "$T/out" 2> "$T/err" &
 pid=$!
 sleep 1
 kill -TERM $pid
@@ -103,14 +103,14 @@ for a in isres crs2-lm esch mlsl-lds sbplx cobyla bobyqa random; do
 	grep -q "^      $a " "$T/out" || fail "--help does not list $a"
 done
 for a in isres crs2-lm esch mlsl-lds sbplx cobyla bobyqa random; do
-	run optimise "$ROOT/designs/default.xml" --algorithm $a --evals 6 --releases 2 --duration 10s --quiet -o "$T/alg-$a.xml"
+	run optimise "$ROOT/designs/default-regulated.xml" --algorithm $a --evals 6 --releases 2 --duration 10s --quiet -o "$T/alg-$a.xml"
 	expect_status 0
 	[ "$(attr "$T/alg-$a.xml" algorithm)" = "$a" ] || fail "$a: provenance algorithm '$(attr "$T/alg-$a.xml" algorithm)'"
 	[ "$(attr "$T/alg-$a.xml" evaluations)" = 6 ] || fail "$a: $(attr "$T/alg-$a.xml" evaluations) evaluations"
 	run check "$T/alg-$a.xml"
 	expect_status 0
 done
-run optimise "$ROOT/designs/default.xml" --algorithm simplex -o "$T/no.xml"
+run optimise "$ROOT/designs/default-regulated.xml" --algorithm simplex -o "$T/no.xml"
 expect_status 2
 expect_err "unknown algorithm"
 expect_no_file "$T/no.xml"
@@ -127,7 +127,7 @@ near "$best" "$(attr "$T/l.xml" j-in-sample)" 1e-12 || fail "log's best $best is
 end
 
 begin optimise_resume
-run optimise "$ROOT/designs/default.xml" --algorithm crs2-lm --evals 8 --seed 3 $tiny -o "$T/r1.xml"
+run optimise "$ROOT/designs/default-regulated.xml" --algorithm crs2-lm --evals 8 --seed 3 $tiny -o "$T/r1.xml"
 expect_status 0
 run optimise --resume "$T/r1.xml" --evals 13 --quiet --log "$T/r2.tsv" -o "$T/r2.xml"
 expect_status 0
@@ -146,13 +146,13 @@ run optimise --resume "$T/r2.xml" --evals 13 --quiet -o "$T/r3.xml"
 expect_status 1
 expect_err "spent already"
 expect_no_file "$T/r3.xml"
-run optimise "$ROOT/designs/default.xml" --resume "$T/r2.xml" -o "$T/r3.xml"
+run optimise "$ROOT/designs/default-regulated.xml" --resume "$T/r2.xml" -o "$T/r3.xml"
 expect_status 2
 end
 
 begin optimise_time_limit
 t0=$(date +%s)
-run optimise "$ROOT/designs/default.xml" --evals 1000000 --time 1s $tiny -o "$T/t.xml"
+run optimise "$ROOT/designs/default-regulated.xml" --evals 1000000 --time 1s $tiny -o "$T/t.xml"
 t1=$(date +%s)
 expect_status 0
 expect_out "time limit reached"
@@ -162,7 +162,7 @@ expect_status 0
 end
 
 begin optimise_impossible_fails_fast
-sed 's/min-spacing="0.4in"/min-spacing="1in"/' "$ROOT/designs/default.xml" > "$T/wide.xml"
+sed 's/min-spacing="0.4in"/min-spacing="1in"/' "$ROOT/designs/default-regulated.xml" > "$T/wide.xml"
 t0=$(date +%s%N)
 run optimise "$T/wide.xml" -n 60 -o "$T/imp.xml"
 t1=$(date +%s%N)
@@ -175,24 +175,24 @@ ms=$(((t1 - t0) / 1000000))
 end
 
 begin optimise_usage
-run optimise "$ROOT/designs/default.xml"
+run optimise "$ROOT/designs/default-regulated.xml"
 expect_status 2
 expect_err "no output"
-run optimise "$ROOT/designs/default.xml" --evals 0 -o "$T/u.xml"
+run optimise "$ROOT/designs/default-regulated.xml" --evals 0 -o "$T/u.xml"
 expect_status 2
-run optimise "$ROOT/designs/default.xml" --duration 10 -o "$T/u.xml"
+run optimise "$ROOT/designs/default-regulated.xml" --duration 10 -o "$T/u.xml"
 expect_status 2
-run optimise "$ROOT/designs/default.xml" -o "$T/u.tsv"
+run optimise "$ROOT/designs/default-regulated.xml" -o "$T/u.tsv"
 expect_status 2
 run optimise "$T/missing.xml" -o "$T/u.xml"
 expect_status 1
 expect_no_file "$T/u.xml"
 t0=$(date +%s)
-run optimise "$ROOT/designs/default.xml" -o "$T/nodir/u.xml"
+run optimise "$ROOT/designs/default-regulated.xml" -o "$T/nodir/u.xml"
 expect_status 1
 expect_err "cannot write"
 [ $(($(date +%s) - t0)) -lt 5 ] || fail "an unwritable OUT was found only after the search"
-run optimise "$ROOT/designs/default.xml" --releases 3 --duration 1s -o "$T/u.xml"
+run optimise "$ROOT/designs/default-regulated.xml" --releases 3 --duration 1s -o "$T/u.xml"
 expect_status 1
 expect_no_file "$T/u.xml"
 end

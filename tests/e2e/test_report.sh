@@ -7,7 +7,7 @@
 # runs throughout; the default settings are timed in `make bench`.
 . "$(dirname "$0")/lib.sh"
 
-D=$ROOT/designs/default.xml
+D=$ROOT/designs/default-regulated.xml
 SHORT="--duration 60s --long 1000s --releases 8"
 
 # pages PDF / size PDF: from pdfinfo.

@@ -6,7 +6,7 @@
 # bad input: usage errors exit 2, bad designs exit 1, no output is left.
 . "$(dirname "$0")/lib.sh"
 
-DEF=$ROOT/designs/default.xml
+DEF=$ROOT/designs/default-regulated.xml
 cd "$T" || exit 1
 
 begin help

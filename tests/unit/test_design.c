@@ -62,7 +62,12 @@ static void test_defaults(void)
 	CHECK(d.pendulum.mass == 0.009);
 	CHECK(d.pendulum.cone_radius == 0.019);
 	CHECK_NEAR(d.pendulum.cone_half_angle, PI / 6, 1e-15);
-	CHECK(d.air.supply == PLENUM_SUPPLY_PRESSURE);
+	/* the built device: the paper's 3 cfm compressor behind a valve, and a
+	 * rigid rod carrying two thirds of the mass */
+	CHECK(d.pendulum.rod_mass == 0.006);
+	CHECK(d.air.supply == PLENUM_SUPPLY_FLOW);
+	CHECK_NEAR(d.air.flow, 3 * 0.028316846592 / 60, 1e-18);
+	CHECK(d.air.discharge == 0.6);
 	CHECK(d.air.plenum_pressure == 102500);
 	CHECK(d.air.ambient_pressure == 101000);
 	CHECK(d.air.density == 1.225);
@@ -506,6 +511,7 @@ static void test_every_violation_reported(void)
 	plenum_violations v;
 	plenum_design_init(&d);
 	d.pendulum.length = 0;
+	d.air.supply = PLENUM_SUPPLY_PRESSURE;
 	d.air.plenum_pressure = 90000;
 	plenum_design_add_hole(&d, 1, 0, 0, 32);
 	plenum_design_add_hole(&d, 2, 0.1 * IN, 0, 32);  /* spacing with 1 */
@@ -800,6 +806,7 @@ static void test_flow_supply_pressure(void)
 	plenum_design d;
 	plenum_design_init(&d);
 	/* a pressure supply: the plenum pressure is the given one */
+	d.air.supply = PLENUM_SUPPLY_PRESSURE;
 	plenum_design_add_hole(&d, 1, 0, 0, 32);
 	CHECK(plenum_design_plenum_pressure(&d) == 102500);
 	plenum_design_clear_holes(&d);

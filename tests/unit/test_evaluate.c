@@ -1,7 +1,7 @@
 /* tests/unit/test_evaluate.c: the chaotic coverage J (include/plenum/
  * evaluate.h, docs/objective.md): bit-identical across thread counts, the
  * two integration paths and any order of holes; J below 0.05 and nothing
- * chaotic without holes; designs/default.xml chaotic; the release sets;
+ * chaotic without holes; designs/default-regulated.xml chaotic; the release sets;
  * the batched lanes' special paths release by release against the scalar
  * reference;
  * and, over 50 seeded random 20-hole designs, the stability of J's ranking
@@ -53,7 +53,7 @@ static void test_release_points(void)
 static void test_determinism(void)
 {
 	plenum_design d;
-	if (load(&d, "designs/default.xml"))
+	if (load(&d, "designs/default-regulated.xml"))
 		return;
 	plenum_eval_options o = PLENUM_EVAL_OPTIONS_INIT;
 	o.releases = 13;
@@ -114,7 +114,7 @@ static void lanes_match(const plenum_design *d, double dt, unsigned releases, do
 static void test_lanes_special_paths(void)
 {
 	plenum_design d, dense, cluster, far;
-	if (load(&d, "designs/default.xml"))
+	if (load(&d, "designs/default-regulated.xml"))
 		return;
 	lanes_match(&d, 1e-3, 16, 20, "default.xml at 1 ms");
 	lanes_match(&d, 3e-3, 16, 20, "default.xml at 3 ms");
@@ -145,7 +145,7 @@ static void test_lanes_special_paths(void)
 static void test_hole_order(void)
 {
 	plenum_design d, r;
-	if (load(&d, "designs/default.xml"))
+	if (load(&d, "designs/default-regulated.xml"))
 		return;
 	plenum_eval_options o = PLENUM_EVAL_OPTIONS_INIT;
 	o.releases = 8;
@@ -170,7 +170,9 @@ static void test_hole_order(void)
 	CHECK_EQ_INT(plenum_evaluate(&a, &d, &o), 0);
 	CHECK_EQ_INT(plenum_evaluate(&b, &r, &o), 0);
 	CHECK(same(&a, &b));
-	CHECK_NEAR(a.plenum_pressure, plenum_design_plenum_pressure(&d), 1e-9);
+	CHECK_NEAR(a.max_pressure, plenum_design_max_pressure(&d), 1e-9);
+	CHECK(a.valve_points >= 2);
+	CHECK_NEAR(a.plenum_pressure - d.air.ambient_pressure, a.recommended_pressure, 1e-9);
 	plenum_design_free(&r);
 	plenum_design_free(&d);
 }
@@ -178,7 +180,7 @@ static void test_hole_order(void)
 static void test_no_holes(void)
 {
 	plenum_design d;
-	if (load(&d, "designs/default.xml"))
+	if (load(&d, "designs/default-regulated.xml"))
 		return;
 	plenum_design_clear_holes(&d);
 	plenum_eval_result r;
@@ -194,7 +196,7 @@ static void test_no_holes(void)
 static void test_default_design(void)
 {
 	plenum_design d;
-	if (load(&d, "designs/default.xml"))
+	if (load(&d, "designs/default-regulated.xml"))
 		return;
 	plenum_eval_result r;
 	plenum_eval_release per[PLENUM_EVAL_RELEASES];
@@ -269,6 +271,8 @@ static void test_stability_and_convergence(void)
 	for (int i = 0; i < N; i++) {
 		plenum_design d;
 		plenum_design_init(&d);
+		/* At the paper's regulated 1500 Pa, where J is far from 0. */
+		d.air.supply = PLENUM_SUPPLY_PRESSURE;
 		plenum_rng g;
 		plenum_rng_seed_stream(&g, 1000 + (uint64_t)i, 0);
 		CHECK_EQ_INT(plenum_random_layout(&d, 20, &g, 0, NULL), 0);

@@ -1,6 +1,6 @@
 /* tests/unit/test_metrics.c: the measures (include/plenum/metrics.h):
  * coverage grids and entropy on known visits, Benettin's exponent near 0
- * for the bare pendulum and positive over designs/default.xml, the 0-1
+ * for the bare pendulum and positive over designs/default-regulated.xml, the 0-1
  * test on the logistic map and on a sine, free swing, the FFTW spectrum's
  * dominant period of a synthetic sine, and a histogram's normal fit
  * recovering the parameters of normal samples. */
@@ -77,7 +77,7 @@ static void test_lyapunov(void)
 	double bare = lyapunov_of(&d, 0.03, 0.01, 60);
 	CHECK_MSG(fabs(bare) < 0.05, "bare pendulum lambda %g 1/s", bare);
 	plenum_design_free(&d);
-	if (plenum_design_load(&d, "designs/default.xml", NULL) == 0) {
+	if (plenum_design_load(&d, "designs/default-regulated.xml", NULL) == 0) {
 		double lam = lyapunov_of(&d, 0.02, -0.03, 60);
 		CHECK_MSG(lam > 0.5, "default.xml lambda %g 1/s", lam);
 	} else {

@@ -10,9 +10,12 @@
 
 #define IN 0.0254
 
+/* A regulated 1500 Pa and a point mass: the paper's Appendix V. */
 static void device(plenum_design *d)
 {
 	plenum_design_init(d);
+	d->air.supply = PLENUM_SUPPLY_PRESSURE;
+	d->pendulum.rod_mass = 0.0;
 	plenum_design_add_hole(d, 1, 0.0, 0.0, 30);
 	plenum_design_add_hole(d, 2, 0.5 * IN, 0.0, 40);
 	plenum_design_add_hole(d, 3, 0.0, -0.6 * IN, 25);
@@ -43,23 +46,115 @@ static void test_kind_names(void)
 	CHECK_NEAR(plenum_model_kind_dt(PLENUM_MODEL_PAPER), 0.05, 0);
 }
 
-/* F = 2 A (P_plenum - P_ambient) sin(half angle), the paper's
- * get_air_force; for a #30 drill (0.1285 in) at 1500 Pa and 30 deg. */
+/* F = C A (P_plenum - P_ambient) with C = 2 Cd Cv sin(a) cos(a), the jet's
+ * momentum flux 2 Cd Cv A dP resolved on the cone (docs/physics.md); the
+ * paper's model keeps its get_air_force, 2 A dP sin(a).  For a #30 drill
+ * (0.1285 in) at 1500 Pa and 30 deg: C = 2 * 0.6 * 0.98 * 0.5 * 0.8660 =
+ * 0.50922, 0.509 times the paper's 1. */
 static void test_jet_force(void)
 {
 	plenum_design d;
-	plenum_model *m = NULL;
+	plenum_model *m = NULL, *mp = NULL;
 	device(&d);
 	CHECK_EQ_INT(plenum_model_new(&m, &d, NULL), 0);
-	plenum_model_hole h;
+	plenum_model_options po = PLENUM_MODEL_OPTIONS_INIT;
+	po.kind = PLENUM_MODEL_PAPER;
+	CHECK_EQ_INT(plenum_model_new(&mp, &d, &po), 0);
+	plenum_model_hole h, hp;
 	CHECK(find(m, 1, &h) != NULL);
+	CHECK(find(mp, 1, &hp) != NULL);
 	double dia = 0.1285 * IN, area = M_PI * dia * dia / 4;
 	CHECK_NEAR(h.diameter, dia, 1e-15);
-	CHECK_NEAR(h.force, 2 * area * 1500 * 0.5, 1e-12);
+	CHECK_NEAR(plenum_jet_coefficient(&d), 0.509223, 1e-6);
+	CHECK_NEAR(h.force, 2 * 0.6 * 0.98 * 0.5 * sqrt(3) / 2 * area * 1500, 1e-12);
+	CHECK_NEAR(hp.force, 2 * area * 1500 * 0.5, 1e-12);
+	/* A point mass: the simple pendulum. */
 	CHECK_NEAR(plenum_model_omega(m), sqrt(9.8 / 0.445), 1e-12);
 	CHECK_NEAR(plenum_model_period(m), 2 * M_PI * sqrt(0.445 / 9.8), 1e-12);
 	CHECK_NEAR(plenum_model_plenum_pressure(m), 102500, 0);
 	plenum_model_free(m);
+	plenum_model_free(mp);
+	plenum_design_free(&d);
+}
+
+/* The rigid pendulum: a 6 g rod and a 3 g tip on 0.445 m give
+ * k = (3 + 3) g * 9.8 / 0.445 = 0.13213 N/m, m_eff = 2 + 3 = 5 g and a
+ * period of 2 pi sqrt(5 / 6 * 0.445 / 9.8) = 1.222239 s (the point mass:
+ * 1.33890 s); the paper's model keeps the point mass. */
+static void test_rigid_pendulum(void)
+{
+	plenum_design d;
+	plenum_model *m = NULL, *mp = NULL;
+	device(&d);
+	d.pendulum.rod_mass = 0.006;
+	CHECK_NEAR(plenum_pendulum_stiffness(&d.pendulum, 9.8), 0.006 * 9.8 / 0.445, 1e-15);
+	CHECK_NEAR(plenum_pendulum_effective_mass(&d.pendulum), 0.005, 1e-15);
+	CHECK_EQ_INT(plenum_model_new(&m, &d, NULL), 0);
+	CHECK_NEAR(plenum_model_period(m), 1.222239, 1e-6);
+	CHECK_NEAR(plenum_model_mass(m), 0.005, 1e-15);
+	CHECK_NEAR(plenum_model_stiffness(m), 0.006 * 9.8 / 0.445, 1e-15);
+	plenum_model_options po = PLENUM_MODEL_OPTIONS_INIT;
+	po.kind = PLENUM_MODEL_PAPER;
+	CHECK_EQ_INT(plenum_model_new(&mp, &d, &po), 0);
+	CHECK_NEAR(plenum_model_period(mp), 2 * M_PI * sqrt(0.445 / 9.8), 1e-12);
+	/* The valve's setting replaces the design's pressure. */
+	plenum_model_free(m);
+	plenum_model_options vo = PLENUM_MODEL_OPTIONS_INIT;
+	vo.pressure = 60.0;
+	CHECK_EQ_INT(plenum_model_new(&m, &d, &vo), 0);
+	CHECK_NEAR(plenum_model_plenum_pressure(m), 101060, 1e-9);
+	/* kappa of the mean hole at 60 Pa, by hand. */
+	double area = 0;
+	for (size_t i = 0; i < d.nholes; i++)
+		area += M_PI * pow(plenum_hole_diameter(&d.holes[i]), 2) / 4;
+	area /= (double)d.nholes;
+	CHECK_NEAR(plenum_design_kappa(&d, 60.0),
+	           plenum_jet_coefficient(&d) * area * 60.0 / (0.006 * 9.8 / 0.445 * 0.019), 1e-12);
+	plenum_model_free(m);
+	plenum_model_free(mp);
+	plenum_design_free(&d);
+}
+
+/* The calibration's jet coefficient is k d / (A dP) and its Q solves the
+ * halving count exactly; deflections the model cannot make are refused. */
+static void test_calibration(void)
+{
+	plenum_design d;
+	device(&d);
+	d.pendulum.rod_mass = 0.006;
+	plenum_calibration c = {0};
+	c.drill = 32;
+	c.pressure = 13 * 9.80665;
+	c.deflection = 0.006;
+	c.halving = 40;
+	CHECK_EQ_INT(plenum_design_calibrate(&d, &c), 0);
+	CHECK(d.calibration.present);
+	double dia = plenum_drill_diameter(32), area = M_PI * dia * dia / 4;
+	double k = 0.006 * 9.8 / 0.445;
+	CHECK_NEAR(plenum_jet_coefficient(&d), k * 0.006 / (area * 13 * 9.80665), 1e-12);
+	CHECK_NEAR(plenum_jet_coefficient(&d), 0.9121, 1e-4);
+	double q = plenum_design_quality(&d);
+	CHECK_NEAR(q, sqrt(pow(M_PI * 40 / M_LN2, 2) + 0.25), 1e-9);
+	/* with Q, the damped period T_d = 2 pi / (w sqrt(1 - 1 / (4 Q^2))) and
+	 * the amplitude's e-folding time 2 Q / w give exactly 40 swings to half */
+	double w = 1.0, td = 2 * M_PI / (w * sqrt(1 - 1 / (4 * q * q)));
+	CHECK_NEAR(2 * q / w * M_LN2 / td, 40, 1e-9);
+	plenum_calibration bad = c;
+	bad.deflection = 0.019;
+	CHECK(plenum_design_calibrate(&d, &bad) == PLENUM_EINPUT);
+	CHECK_CONTAINS(plenum_error_message(), "cone radius");
+	bad.deflection = 0.018;
+	bad.pressure = 1.0; /* 1 Pa: needs C > 2 */
+	CHECK(plenum_design_calibrate(&d, &bad) == PLENUM_EINPUT);
+	CHECK_CONTAINS(plenum_error_message(), "momentum flux");
+	bad = c;
+	bad.halving = 0.2;
+	CHECK(plenum_design_calibrate(&d, &bad) == PLENUM_EINPUT);
+	bad = c;
+	bad.drill = 99;
+	CHECK(plenum_design_calibrate(&d, &bad) == PLENUM_EINPUT);
+	/* refused calibrations leave the good one in place */
+	CHECK_NEAR(d.calibration.deflection, 0.006, 0);
 	plenum_design_free(&d);
 }
 
@@ -69,10 +164,13 @@ static void test_jet_force(void)
 static void test_directions(void)
 {
 	plenum_design d;
-	plenum_design_init(&d);
+	device(&d);
+	plenum_design_clear_holes(&d);
 	plenum_design_add_hole(&d, 1, 0.01, 0.0, 30);
-	double F = 2 * M_PI * pow(0.1285 * IN, 2) / 4 * 1500 * 0.5, w2 = 9.8 / 0.445;
+	double w2 = 9.8 / 0.445;
 	for (int k = 0; k < 2; k++) {
+		double F = (k ? 2 * 0.5 : 2 * 0.6 * 0.98 * 0.5 * sqrt(3) / 2) * M_PI *
+		           pow(0.1285 * IN, 2) / 4 * 1500;
 		plenum_model_options o = PLENUM_MODEL_OPTIONS_INIT;
 		o.kind = k ? PLENUM_MODEL_PAPER : PLENUM_MODEL_PHYSICAL;
 		plenum_model *m = NULL;
@@ -143,7 +241,7 @@ static void test_potential(void)
 	CHECK_NEAR(e, plenum_model_potential(m, 0.01, 0.02) + 0.5 * mass * 0.25, 1e-15);
 	/* The reachable disc holds every point of lower potential. */
 	double R = plenum_model_reach(m, e);
-	CHECK_NEAR(0.5 * mass * (9.8 / 0.445) * R * R, e, 1e-15);
+	CHECK_NEAR(0.5 * plenum_model_stiffness(m) * R * R, e, 1e-15);
 	plenum_model_free(m);
 	plenum_design_free(&d);
 }
@@ -154,6 +252,8 @@ static void test_canonical_order(void)
 	plenum_design a, b;
 	device(&a);
 	plenum_design_init(&b);
+	b.air = a.air;
+	b.pendulum = a.pendulum;
 	for (size_t i = a.nholes; i-- > 0;)
 		plenum_design_add_hole(&b, a.holes[i].id, a.holes[i].x, a.holes[i].y, a.holes[i].drill);
 	plenum_model *ma = NULL, *mb = NULL;
@@ -285,7 +385,7 @@ static void test_flow_supply(void)
 static void test_flow_design(void)
 {
 	plenum_design d;
-	if (plenum_design_load(&d, "designs/default-flow.xml", NULL) < 0) {
+	if (plenum_design_load(&d, "designs/default.xml", NULL) < 0) {
 		CHECK_MSG(0, "%s", plenum_error_message());
 		plenum_design_free(&d);
 		return;
@@ -326,6 +426,8 @@ int main(void)
 {
 	RUN(test_kind_names);
 	RUN(test_jet_force);
+	RUN(test_rigid_pendulum);
+	RUN(test_calibration);
 	RUN(test_directions);
 	RUN(test_potential);
 	RUN(test_canonical_order);

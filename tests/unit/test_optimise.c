@@ -115,7 +115,7 @@ static void test_short_run_valid(void)
 {
 	plenum_design d, best;
 	plenum_opt_result res;
-	if (load(&d, "designs/default.xml"))
+	if (load(&d, "designs/default-regulated.xml"))
 		return;
 	plenum_opt_options oo = tiny(PLENUM_OPT_DEFAULT, 16);
 	watch w = {0, 0, 0, 0, 0, -1, NULL};
@@ -162,7 +162,7 @@ static void test_same_seed_same_bytes(void)
 {
 	plenum_design d, b1, b2, b3;
 	plenum_opt_result r1, r2, r3;
-	if (load(&d, "designs/default-flow.xml"))
+	if (load(&d, "designs/default.xml"))
 		return;
 	plenum_opt_options oo = tiny(PLENUM_OPT_ESCH, 14);
 	oo.seed = 7;
@@ -189,7 +189,7 @@ static void test_same_seed_same_bytes(void)
 static void test_every_algorithm(void)
 {
 	plenum_design d;
-	if (load(&d, "designs/default.xml"))
+	if (load(&d, "designs/default-regulated.xml"))
 		return;
 	for (int a = 0; a < PLENUM_OPT_ALGORITHMS; a++) {
 		plenum_design best;
@@ -217,7 +217,7 @@ static void test_rejected_cost_nothing(void)
 {
 	plenum_design d, best;
 	plenum_opt_result res;
-	if (load(&d, "designs/default.xml"))
+	if (load(&d, "designs/default-regulated.xml"))
 		return;
 	plenum_opt_options oo = tiny(PLENUM_OPT_ISRES, 10);
 	oo.eval.releases = 1;
@@ -265,7 +265,7 @@ static void test_stop_and_resume(void)
 	plenum_design d, best, again;
 	plenum_opt_result res;
 	plenum_optimiser *o = NULL;
-	if (load(&d, "designs/default.xml"))
+	if (load(&d, "designs/default-regulated.xml"))
 		return;
 	plenum_opt_options oo = tiny(PLENUM_OPT_SBPLX, 1000);
 	watch w = {0, 0, 0, 5, 0, -1, NULL};
@@ -357,7 +357,7 @@ static void test_bad_start_repaired(void)
 {
 	plenum_design d, best;
 	plenum_opt_result res;
-	if (load(&d, "designs/default.xml"))
+	if (load(&d, "designs/default-regulated.xml"))
 		return;
 	/* Two holes on top of each other and one hanging over the edge. */
 	d.holes[1].x = d.holes[0].x;

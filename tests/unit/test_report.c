@@ -6,7 +6,7 @@
 #include "harness.h"
 #include "plenum.h"
 
-#define ROOT_DESIGN "designs/default.xml"
+#define ROOT_DESIGN "designs/default-regulated.xml"
 
 /* ---- normal fits ---- */
 

@@ -136,7 +136,7 @@ static void test_unit_names(void)
 	CHECK_STR(plenum_quantity_units(PLENUM_QTY_LENGTH), "m, cm, mm, in");
 	CHECK_STR(plenum_quantity_units(PLENUM_QTY_ANGLE), "deg, rad");
 	CHECK_STR(plenum_quantity_units(PLENUM_QTY_MASS), "g, kg");
-	CHECK_STR(plenum_quantity_units(PLENUM_QTY_PRESSURE), "Pa, kPa");
+	CHECK_STR(plenum_quantity_units(PLENUM_QTY_PRESSURE), "Pa, kPa, mmH2O, inH2O");
 	CHECK_STR(plenum_quantity_units(PLENUM_QTY_DENSITY), "kg/m3");
 	CHECK_STR(plenum_quantity_units(PLENUM_QTY_ACCEL), "m/s2");
 	CHECK_STR(plenum_quantity_units(PLENUM_QTY_FLOW), "m3/s, l/min, cfm");
@@ -159,7 +159,7 @@ static void test_bare_number_names_the_units(void)
 	expect_refused("12.5 ", PLENUM_QTY_LENGTH, "m, cm, mm, in", NULL);
 	expect_refused("30", PLENUM_QTY_ANGLE, "deg, rad", NULL);
 	expect_refused("9", PLENUM_QTY_MASS, "g, kg", NULL);
-	expect_refused("102500", PLENUM_QTY_PRESSURE, "Pa, kPa", NULL);
+	expect_refused("102500", PLENUM_QTY_PRESSURE, "Pa, kPa, mmH2O, inH2O", NULL);
 	expect_refused("1.225", PLENUM_QTY_DENSITY, "kg/m3", NULL);
 	expect_refused("9.8", PLENUM_QTY_ACCEL, "m/s2", NULL);
 	expect_refused("3", PLENUM_QTY_FLOW, "m3/s, l/min, cfm", NULL);
@@ -178,7 +178,7 @@ static void test_unknown_units(void)
 	expect_refused("30deg", PLENUM_QTY_LENGTH, "deg", "m, cm, mm, in", NULL);
 	expect_refused("12mm", PLENUM_QTY_ANGLE, "mm", "deg, rad", NULL);
 	expect_refused("9m", PLENUM_QTY_MASS, "g, kg", NULL);
-	expect_refused("1atm", PLENUM_QTY_PRESSURE, "atm", "Pa, kPa", NULL);
+	expect_refused("1atm", PLENUM_QTY_PRESSURE, "atm", "Pa, kPa, mmH2O, inH2O", NULL);
 	expect_refused("1g/cm3", PLENUM_QTY_DENSITY, "kg/m3", NULL);
 	expect_refused("1g", PLENUM_QTY_ACCEL, "m/s2", NULL);
 	expect_refused("3l/s", PLENUM_QTY_FLOW, "m3/s, l/min, cfm", NULL);
