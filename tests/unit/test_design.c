@@ -314,7 +314,7 @@ static void set_mass(plenum_design *d, double x) { d->pendulum.mass = x; }
 static void set_cone_r(plenum_design *d, double x) { d->pendulum.cone_radius = x; }
 static void set_angle(plenum_design *d, double x) { d->pendulum.cone_half_angle = x; }
 static void set_ambient(plenum_design *d, double x) { d->air.ambient_pressure = x; }
-static void set_plenum(plenum_design *d, double x) { d->air.plenum_pressure = x; }
+static void set_plenum(plenum_design *d, double x) { d->air.supply = PLENUM_SUPPLY_PRESSURE; d->air.plenum_pressure = x; }
 static void set_density(plenum_design *d, double x) { d->air.density = x; }
 static void set_gravity(plenum_design *d, double x) { d->air.gravity = x; }
 static void set_spacing(plenum_design *d, double x) { d->min_spacing = x; }
