@@ -23,7 +23,9 @@ expect_status 0
 expect_out "design             $DEF (default)"
 expect_out "valid              yes"
 expect_out "holes              20"
-expect_out "plenum pressure    102500.0 Pa"
+expect_out "supply             regulated at 1500.0 Pa above ambient"
+expect_out "recommended        1500.0 Pa above ambient (153.0 mmH2O)"
+expect_out "calibrated         no: jet coefficient 0.509 derived"
 expect_out "objective J        0."
 expect_out "lyapunov "
 expect_out "releases           128 x 30s at dt 1ms, seed 1"
@@ -34,7 +36,8 @@ run evaluate --json "$DEF" "$ROOT/designs/small.xml"
 expect_status 0
 [ "$(wc -l < "$T/out")" -eq 2 ] || fail "$(wc -l < "$T/out") lines for two designs"
 for k in design valid violations holes objective coverage entropy lyapunov zero_one chaotic_fraction \
-	free_swing_fraction releases duration_s dt_s seed plenum_pressure_pa; do
+	free_swing_fraction releases duration_s dt_s seed plenum_pressure_pa max_pressure_pa \
+	recommended_pressure_pa recommended_mm_h2o valve_curve kappa calibrated; do
 	[ "$(grep -c "\"$k\":" "$T/out")" -eq 2 ] || fail "key $k missing"
 done
 head -n 1 "$T/out" | grep -q '"valid":true,"violations":\[\],"holes":20,' || fail "first line: $(head -c 200 "$T/out")"
@@ -74,8 +77,54 @@ end
 begin flow-pressure
 run evaluate --releases 8 "$ROOT/designs/default.xml"
 expect_status 0
-expect_out "plenum pressure    101"
-expect_out "from a flow of 84.95 l/min"
+# 3 cfm through the 20 holes at Cd 0.6 holds 130.4 Pa (the orifice equation)
+expect_out "supply             84.95 l/min (3.00 cfm) behind a valve: at most 130.4 Pa above ambient"
+expect_out "valve curve        92 Pa: "
+expect_out "recommended        "
+end
+
+begin valve-json
+run evaluate --json --releases 8 "$ROOT/designs/default.xml"
+expect_status 0
+python3 - "$T/out" <<'PY' || fail "valve curve: $(cat "$T/out")"
+import json, sys
+r = json.loads(open(sys.argv[1]).readline())
+curve = r["valve_curve"]
+ps = [p for p, j in curve]
+assert len(curve) >= 2 and ps == sorted(ps), curve
+assert abs(ps[-1] - r["max_pressure_pa"]) < 1e-9 and abs(r["max_pressure_pa"] - 130.37) < 0.01
+assert r["recommended_pressure_pa"] in ps
+assert abs(r["recommended_mm_h2o"] * 9.80665 - r["recommended_pressure_pa"]) < 1e-9
+# J is the mean over the recommended setting's band, a factor sqrt(2) each way
+p0 = r["recommended_pressure_pa"]
+band = [j for p, j in curve if p0 / 2**0.5 * (1 - 1e-9) <= p <= p0 * 2**0.5 * (1 + 1e-9)]
+assert abs(sum(band) / len(band) - r["objective"]) < 1e-12, (band, r["objective"])
+PY
+end
+
+begin fixed-pressure
+run evaluate --json --releases 8 --pressure 13mmH2O "$ROOT/designs/default.xml"
+expect_status 0
+grep -q '"valve_curve":\[\[127.48645' "$T/out" || fail "13 mmH2O is not 127.486 Pa: $(head -c 600 "$T/out")"
+grep -q '"recommended_pressure_pa":127.48645' "$T/out" || fail "one setting only"
+run evaluate --pressure -3Pa "$ROOT/designs/default.xml"
+expect_status 2
+expect_err "--pressure must be between 0 and 10MPa"
+run evaluate --pressure 13 "$ROOT/designs/default.xml"
+expect_status 2
+expect_err "mmH2O"
+end
+
+begin tolerances
+run evaluate --json --releases 8 --duration 10s --tolerances "$ROOT/designs/default-regulated.xml"
+expect_status 0
+python3 - "$T/out" <<'PY' || fail "tolerances: $(cat "$T/out")"
+import json, sys
+t = json.loads(open(sys.argv[1]).readline())["tolerances"]
+assert t["samples"] == 16
+assert t["min"] <= t["q25"] <= t["median"] <= t["q75"] <= t["max"]
+assert t["sd"] > 0 and t["min"] < t["max"], t
+PY
 end
 
 begin no-holes

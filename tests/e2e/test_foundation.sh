@@ -346,7 +346,7 @@ expect_status 1
 expect_out "100000 holes cannot keep 0.400 in (10.16 mm) apart in this array: at most 133 fit"
 expect_out "crowd.xml: ... and at least "
 expect_out "crowd.xml: invalid: at least "
-[ "$(wc -l < "$T/out")" -eq 52 ] || fail "$(wc -l < "$T/out") lines, expected 50 violations and 2 summary lines"
+[ "$(wc -l < "$T/out")" -eq 54 ] || fail "$(wc -l < "$T/out") lines, expected 50 violations, 2 summary lines, the valve's and the calibration's"
 expect_no_crash
 end
 

@@ -392,6 +392,7 @@ static void test_bad_parameters(void)
 	expect_parameter(set_plenum, NAN, "plenum pressure", "plenum NaN");
 	expect_parameter(set_plenum, INFINITY, "plenum pressure", "plenum inf");
 	plenum_design_init(&d);
+	d.air.supply = PLENUM_SUPPLY_PRESSURE;
 	d.air.plenum_pressure = 100500;
 	validate(&d, &v);
 	CHECK_EQ_INT(v.count, 1);
