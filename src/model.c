@@ -416,10 +416,10 @@ int plenum_model_new(plenum_model **out, const plenum_design *d, const plenum_mo
 		m->hd[j] = keys[j].d;
 		m->id[j] = keys[j].id;
 		m->hf[j] = f;
-		m->ha[j] = sign * f / p->mass;
+		m->ha[j] = sign * f / m->mass;
 		m->key[j] = splitmix64(&seq) | 1u;
 		m->wells += f * m->rc;
-		amax = fmax(amax, f / p->mass);
+		amax = fmax(amax, f / m->mass);
 	}
 	m->afloor = (PLENUM_APEX_ZONE * amax) * (PLENUM_APEX_ZONE * amax);
 	m->hx[m->n] = m->hy[m->n] = 1e100;

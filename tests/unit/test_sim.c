@@ -362,6 +362,93 @@ static void test_sensitivity(void)
 	plenum_design_free(&d);
 }
 
+/* A calibrated design round-trips its bench measurements: one #32 hole
+ * under the rest point at the manometer's 13 mmH2O, the pendulum released
+ * 0.1 mm from rest with the calibrated damping, settles at the measured
+ * deflection; with no holes, the amplitude halves in the measured number of
+ * swings. */
+static void test_calibration_round_trip(void)
+{
+	const double defl[] = {0.006, 0.012};
+	for (int k = 0; k < 2; k++) {
+		plenum_design d;
+		plenum_design_init(&d);
+		plenum_design_add_hole(&d, 1, 0.0, 0.0, 32);
+		plenum_calibration c = {0};
+		c.drill = 32;
+		c.pressure = 13 * 9.80665;
+		c.deflection = defl[k];
+		c.halving = 8;
+		CHECK_EQ_INT(plenum_design_calibrate(&d, &c), 0);
+		plenum_model *m = NULL;
+		plenum_model_options mo = PLENUM_MODEL_OPTIONS_INIT;
+		mo.pressure = c.pressure;
+		mo.damping_q = plenum_design_quality(&d);
+		CHECK_EQ_INT(plenum_model_new(&m, &d, &mo), 0);
+		plenum_run_options o = PLENUM_RUN_OPTIONS_INIT;
+		o.x0 = 1e-4;
+		o.y0 = 0.0;
+		o.duration = 300;
+		o.sample = 0.1;
+		plenum_trajectory t = PLENUM_TRAJECTORY_INIT;
+		plenum_stop why;
+		CHECK_EQ_INT(plenum_run(&t, NULL, m, &o, &why), 0);
+		double r = hypot(t.x[t.n - 1], t.y[t.n - 1]);
+		printf("#   deflection %.2f mm measured, settled at %.3f mm\n", defl[k] * 1e3, r * 1e3);
+		CHECK_MSG(fabs(r - defl[k]) <= 0.3e-3, "settled at %.3f mm, measured %.3f mm", r * 1e3,
+		          defl[k] * 1e3);
+		plenum_trajectory_free(&t);
+		plenum_model_free(m);
+		plenum_design_free(&d);
+	}
+	const double halving[] = {10, 40};
+	for (int k = 0; k < 2; k++) {
+		plenum_design d;
+		plenum_design_init(&d);
+		plenum_calibration c = {0};
+		c.drill = 32;
+		c.pressure = 100;
+		c.deflection = 0.005;
+		c.halving = halving[k];
+		CHECK_EQ_INT(plenum_design_calibrate(&d, &c), 0);
+		plenum_model *m = NULL;
+		plenum_model_options mo = PLENUM_MODEL_OPTIONS_INIT;
+		mo.damping_q = plenum_design_quality(&d);
+		CHECK_EQ_INT(plenum_model_new(&m, &d, &mo), 0);
+		plenum_run_options o = PLENUM_RUN_OPTIONS_INIT;
+		o.x0 = 0.02;
+		o.duration = 3 * halving[k] * plenum_model_period(m);
+		o.sample = 1e-3;
+		plenum_trajectory t = PLENUM_TRAJECTORY_INIT;
+		plenum_stop why;
+		CHECK_EQ_INT(plenum_run(&t, NULL, m, &o, &why), 0);
+		/* Count the swings (maxima of x) until a maximum falls to half the
+		 * first, interpolating the halving between the two maxima about it. */
+		double first = 0, prev_amp = 0, prev_t = 0, t_half = -1, t_first = -1;
+		for (size_t i = 1; i + 1 < t.n && t_half < 0; i++) {
+			if (!(t.x[i] > t.x[i - 1] && t.x[i] >= t.x[i + 1] && t.x[i] > 0))
+				continue;
+			double ti = t.t[i], a = t.x[i];
+			if (t_first < 0) {
+				t_first = ti;
+				first = a;
+			} else if (a <= first / 2) {
+				t_half = prev_t + (ti - prev_t) * log(prev_amp / (first / 2)) / log(prev_amp / a);
+			}
+			prev_amp = a;
+			prev_t = ti;
+		}
+		double td = plenum_model_period(m) / sqrt(1 - 1 / (4 * mo.damping_q * mo.damping_q));
+		double swings = (t_half - t_first) / td;
+		printf("#   halving in %g swings measured, %.3f simulated\n", halving[k], swings);
+		CHECK_MSG(t_half > 0 && fabs(swings / halving[k] - 1) <= 0.05, "%.3f swings, measured %g",
+		          swings, halving[k]);
+		plenum_trajectory_free(&t);
+		plenum_model_free(m);
+		plenum_design_free(&d);
+	}
+}
+
 int main(void)
 {
 	RUN(test_table);
@@ -373,5 +460,6 @@ int main(void)
 	RUN(test_centre_and_crowd);
 	RUN(test_damping);
 	RUN(test_sensitivity);
+	RUN(test_calibration_round_trip);
 	return HARNESS_END();
 }
