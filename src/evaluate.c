@@ -271,8 +271,8 @@ int plenum_evaluate_releases(plenum_eval_result *out, plenum_eval_release *per_r
 		out->valve_pressure[i] = at[i].plenum_pressure - d->air.ambient_pressure;
 		out->valve_j[i] = at[i].objective;
 	}
-	/* The band's mean at each setting; the first best wins, so a tie goes to
-	 * the lower pressure. */
+	/* The band's mean at each setting; of equal bands the setting with the
+	 * better J of its own wins, and then the lower pressure. */
 	unsigned best = 0;
 	double best_band = -1.0;
 	for (unsigned i = 0; i < np; i++) {
@@ -286,7 +286,7 @@ int plenum_evaluate_releases(plenum_eval_result *out, plenum_eval_release *per_r
 				cnt++;
 			}
 		double band = sum / (double)cnt;
-		if (band > best_band) {
+		if (band > best_band || (band == best_band && out->valve_j[i] > out->valve_j[best])) {
 			best_band = band;
 			best = i;
 		}

@@ -302,6 +302,37 @@ static void test_stability_and_convergence(void)
 	CHECK_MSG(fabs(mf - mb) < 0.02 * mb, "mean J %.4f at dt, %.4f at dt/2", mb, mf);
 }
 
+/* The valve makes up for the discharge coefficient: 20 random layouts fed
+ * by a 10 cfm compressor, which reaches each one's best setting, rank the
+ * same at Cd 0.6 and 0.8 (the issue asks for a Spearman correlation of at
+ * least 0.8). */
+static void test_rank_over_discharge(void)
+{
+	enum { N = 20 };
+	double j6[N], j8[N];
+	for (int i = 0; i < N; i++) {
+		plenum_design d;
+		plenum_design_init(&d);
+		d.air.flow = 10 * 0.028316846592 / 60;
+		plenum_rng g;
+		plenum_rng_seed_stream(&g, 2000 + (uint64_t)i, 0);
+		CHECK_EQ_INT(plenum_random_layout(&d, 20, &g, 0, NULL), 0);
+		plenum_eval_options o = PLENUM_EVAL_OPTIONS_INIT;
+		o.releases = 64;
+		plenum_eval_result r;
+		d.air.discharge = 0.6;
+		CHECK_EQ_INT(plenum_evaluate(&r, &d, &o), 0);
+		j6[i] = r.objective;
+		d.air.discharge = 0.8;
+		CHECK_EQ_INT(plenum_evaluate(&r, &d, &o), 0);
+		j8[i] = r.objective;
+		plenum_design_free(&d);
+	}
+	double rho = spearman(j6, j8, N);
+	printf("#   Spearman %.3f between Cd 0.6 and 0.8 over %d layouts at 10 cfm\n", rho, N);
+	CHECK_MSG(rho >= 0.8, "Spearman rank correlation %.3f", rho);
+}
+
 int main(void)
 {
 	RUN(test_release_points);
@@ -311,5 +342,6 @@ int main(void)
 	RUN(test_no_holes);
 	RUN(test_default_design);
 	RUN(test_stability_and_convergence);
+	RUN(test_rank_over_discharge);
 	return HARNESS_END();
 }
