@@ -108,6 +108,50 @@ static void test_zero_one(void)
 	free(v);
 }
 
+/* At the evaluation's horizon: 30 s sampled every 0.5 s, 60 values.  The
+ * free pendulum's sinusoid and a quasi-periodic swing give K near 0, a
+ * chaotic release over designs/default-regulated.xml K near 1. */
+static void test_zero_one_at_horizon(void)
+{
+	enum { N = 60 };
+	double v[N], w = 2 * M_PI / 1.222239;
+	for (int ph = 0; ph < 8; ph++) {
+		for (int i = 0; i < N; i++)
+			v[i] = cos(w * 0.5 * i + ph);
+		double k = plenum_zero_one_test(v, N, 0);
+		CHECK_MSG(k < 0.2, "sinusoid, phase %d: K = %g", ph, k);
+		for (int i = 0; i < N; i++)
+			v[i] = cos(w * 0.5 * i + ph) + 0.5 * cos(1.618 * w * 0.5 * i + 2 * ph);
+		k = plenum_zero_one_test(v, N, 0);
+		CHECK_MSG(k < 0.2, "quasi-periodic, phase %d: K = %g", ph, k);
+	}
+	plenum_design d;
+	if (plenum_design_load(&d, "designs/default-regulated.xml", NULL) < 0) {
+		CHECK_MSG(0, "%s", plenum_error_message());
+		return;
+	}
+	plenum_model *m = NULL;
+	CHECK_EQ_INT(plenum_model_new(&m, &d, NULL), 0);
+	const double starts[][2] = {{0.02, -0.03}, {-0.03, 0.04}, {0.01, 0.04}};
+	for (int s = 0; s < 3; s++) {
+		plenum_run_options o = PLENUM_RUN_OPTIONS_INIT;
+		o.x0 = starts[s][0];
+		o.y0 = starts[s][1];
+		o.duration = (N - 1) * 0.5;
+		o.sample = 0.5;
+		plenum_trajectory t = PLENUM_TRAJECTORY_INIT;
+		plenum_stop why;
+		CHECK_EQ_INT(plenum_run(&t, NULL, m, &o, &why), 0);
+		CHECK_EQ_INT(t.n, N);
+		double k = plenum_zero_one_test(t.x, t.n, 0);
+		printf("#   chaotic release %d: K = %.3f over %zu samples\n", s, k, t.n);
+		CHECK_MSG(k > 0.8, "chaotic release %d: K = %g", s, k);
+		plenum_trajectory_free(&t);
+	}
+	plenum_model_free(m);
+	plenum_design_free(&d);
+}
+
 static void test_spectrum(void)
 {
 	enum { N = 20000 };
@@ -185,6 +229,7 @@ int main(void)
 	RUN(test_coverage);
 	RUN(test_lyapunov);
 	RUN(test_zero_one);
+	RUN(test_zero_one_at_horizon);
 	RUN(test_spectrum);
 	RUN(test_histogram);
 	RUN(test_free_swing);
