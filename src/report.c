@@ -417,10 +417,10 @@ static int run_long(plenum_report *r)
 	return run_sampled(&r->lr, r->m, r->dt, r->s.x0, r->s.y0, r->o.long_duration, r->ls);
 }
 
-static int run_eval(plenum_report *r)
+static int run_eval_with(plenum_report *r, const plenum_eval_options *eo)
 {
 	plenum_eval_result res;
-	int rc = plenum_evaluate_releases(&res, r->rel, &r->d, &r->eo);
+	int rc = plenum_evaluate_releases(&res, r->rel, &r->d, eo);
 	if (rc == 0)
 		r->s.eval = res;
 	return rc;
@@ -499,7 +499,7 @@ static int run_compare(plenum_report *r)
 	                   whole_steps(r->tr.interval, r->dt));
 }
 
-enum { T_LONG, T_EVAL, T_MAIN, T_BFLY_A, T_BFLY_B, T_RELEASE, T_COMPARE = T_RELEASE + PLENUM_REPORT_RELEASES,
+enum { T_LONG, T_MAIN, T_BFLY_A, T_BFLY_B, T_RELEASE, T_COMPARE = T_RELEASE + PLENUM_REPORT_RELEASES,
        T_COUNT };
 
 typedef struct {
@@ -519,7 +519,6 @@ static int run_task(plenum_report *r, int id)
 {
 	switch (id) {
 	case T_LONG: return run_long(r);
-	case T_EVAL: return run_eval(r);
 	case T_MAIN: return run_main(r);
 	case T_BFLY_A: return run_butterfly(r, 0);
 	case T_BFLY_B: return run_butterfly(r, 1);
@@ -620,24 +619,28 @@ static int design_part(plenum_report *r, const plenum_design *d, task *tasks, si
 	if ((rc = plenum_design_validate(&r->d, &r->viol)) < 0)
 		return rc;
 	r->s.violations = r->viol.count + r->viol.dropped;
-	plenum_model_options mo = PLENUM_MODEL_OPTIONS_INIT;
-	mo.kind = r->o.model;
-	if ((rc = plenum_model_new(&r->m, &r->d, &mo)) < 0)
-		return rc;
 	plenum_eval_options eo = PLENUM_EVAL_OPTIONS_INIT;
 	eo.seed = r->o.seed;
 	eo.releases = r->o.releases;
 	eo.model = r->o.model;
-	eo.threads = 1; /* the report's own threads run whole tasks */
 	eo.dt = r->dt; /* evaluate's own default for each model, unless given */
-	r->eo = eo;
 	r->rel = calloc(eo.releases, sizeof *r->rel);
 	if (!r->rel)
 		return plenum_error(PLENUM_ENOMEM, "out of memory");
+	/* J and its valve curve first, on every core: the figures then show the
+	 * motion at the recommended setting, the one J was measured at. */
+	if ((rc = run_eval_with(r, &eo)) < 0)
+		return rc;
+	eo.threads = 1; /* the report's own threads run whole tasks */
+	r->eo = eo;
+	plenum_model_options mo = PLENUM_MODEL_OPTIONS_INIT;
+	mo.kind = r->o.model;
+	mo.pressure = r->s.eval.recommended_pressure;
+	if ((rc = plenum_model_new(&r->m, &r->d, &mo)) < 0)
+		return rc;
 	/* The long run first: it is the longest by far. */
 	if (r->full)
 		tasks[(*nt)++].id = T_LONG;
-	tasks[(*nt)++].id = T_EVAL;
 	if (!r->full)
 		return 0;
 	/* The representative release: the first of J's releases that meets a
@@ -838,7 +841,7 @@ int plenum_report_new(plenum_report **out, const plenum_design *d,
 		track_analysis(r, &rc);
 	if (rc < 0)
 		goto done;
-	r->s.pages = (r->has_design ? 1 : 0) + (r->has_track ? 4 + (r->s.compared ? 1 : 0) : 6);
+	r->s.pages = (r->has_design ? 1 : 0) + (r->has_track ? 4 + (r->s.compared ? 1 : 0) : 7);
 	report_date(r);
 	*out = r;
 	r = NULL;
@@ -1722,6 +1725,46 @@ static void page_fig6(pdf *p)
 	        r->eo.duration, (unsigned long long)r->eo.seed, r->eo.dt * 1e3);
 }
 
+/* J against the valve's setting, the band about the recommended one. */
+static void page_valve(pdf *p)
+{
+	const plenum_report *r = p->r;
+	const plenum_eval_result *e = &r->s.eval;
+	char ttl[128];
+	page_begin(p, "The valve: J against the plenum pressure");
+	unsigned n = e->valve_points;
+	plenum_axes a = axes_at(p->L + 45, 110, p->R - p->L - 50, 300,
+	                        fmt(ttl, sizeof ttl, "J at each setting up to %.1f Pa (the valve open)",
+	                            e->max_pressure),
+	                        "plenum pressure above ambient (Pa)", "J");
+	a.x0 = 0.0;
+	a.x1 = e->max_pressure > 0 ? e->max_pressure * 1.05 : 1.0;
+	a.y0 = 0.0;
+	a.y1 = 1.0;
+	plenum_axes_begin(p->c, &a);
+	if (n > 1)
+		plenum_axes_line(p->c, &a, e->valve_pressure, e->valve_j, n, PLENUM_BLUE, 0.8);
+	plenum_axes_points(p->c, &a, e->valve_pressure, e->valve_j, n, PLENUM_BLUE, 2.5);
+	double lo = e->recommended_pressure / PLENUM_VALVE_BAND;
+	double hi = fmin(e->recommended_pressure * PLENUM_VALVE_BAND, e->max_pressure);
+	double bx[2] = {lo, hi}, by[2] = {e->objective, e->objective};
+	plenum_axes_line(p->c, &a, bx, by, 2, PLENUM_RED, 1.2);
+	double rx = e->recommended_pressure, ry = 0.0;
+	for (unsigned k = 0; k < n; k++)
+		if (e->valve_pressure[k] == rx)
+			ry = e->valve_j[k];
+	plenum_axes_points(p->c, &a, &rx, &ry, 1, PLENUM_RED, 4.0);
+	plenum_axes_end(p->c, &a);
+	caption(p, 110 + 300 + 56,
+	        "J of the design's releases (blue) at each setting of the valve the score tries: "
+	        "settings where the mean hole's kappa, the jet's push over the spring's pull at one "
+	        "cone radius, is a power of sqrt(2) from 1/4 to 4, and the valve open. The design's J, "
+	        "%.4f, is the mean over the band of a factor sqrt(2) either side of the recommended "
+	        "setting (red line): %.1f Pa above ambient, %.1f mm of water on a manometer, kappa "
+	        "%.2f. The other figures of this report show the motion at that setting.",
+	        e->objective, e->recommended_pressure, e->recommended_pressure / 9.80665, e->kappa);
+}
+
 /* ---- figs. 7 to 9 ---- */
 
 static void page_fig7_8(pdf *p)
@@ -2356,6 +2399,7 @@ int plenum_report_pdf(const plenum_report *r, plenum_buf *out)
 		page_fig9(&p);
 		page_fig10(&p);
 		page_fig11(&p);
+		page_valve(&p);
 	} else {
 		page_track_summary(&p);
 		page_fig3(&p);

@@ -4,7 +4,8 @@
  * through the plain scalar loop over every hole, on one thread, per second
  * of the process's CPU time (so that other work on the machine does not
  * count against it); then the wall time of a default evaluate on 1 and 2
- * threads.  Best of three. */
+ * threads, and of the built device's (designs/default.xml: every setting
+ * of its valve curve).  Best of three. */
 #define _GNU_SOURCE /* clock_gettime */
 #include <stdio.h>
 #include <string.h>
@@ -70,5 +71,23 @@ int main(int argc, char **argv)
 	printf("default evaluate, 2 threads:     %8.3f s (target < 0.25 s)\n", t2);
 	printf("J = %.4f\n", fast.objective);
 	plenum_design_free(&d);
+	const char *built[] = {"designs/default.xml", "designs/small.xml"};
+	for (int k = 0; k < 2; k++) {
+		if (plenum_design_load(&d, built[k], NULL) < 0) {
+			fprintf(stderr, "bench_sim: %s\n", plenum_error_message());
+			plenum_design_free(&d);
+			return 1;
+		}
+		o = (plenum_eval_options)PLENUM_EVAL_OPTIONS_INIT;
+		o.threads = 1;
+		double b1 = timed(&d, &o, &fast, &cf);
+		o.threads = 2;
+		double b2 = timed(&d, &o, &two, &c2);
+		if (b1 < 0 || b2 < 0)
+			return 1;
+		printf("%s, %u valve settings: evaluate %.3f s on 1 thread, %.3f s on 2 (target < 1 s), "
+		       "J = %.4f\n", built[k], fast.valve_points, b1, b2, fast.objective);
+		plenum_design_free(&d);
+	}
 	return 0;
 }

@@ -49,11 +49,11 @@ legend_inside() {
 	}'
 }
 
-begin "report/design: 7 letter pages with every figure's title"
+begin "report/design: 8 letter pages with every figure's title"
 run report "$D" -o "$T/r.pdf" $SHORT --data "$T/data"
 expect_status 0
 expect_file "$T/r.pdf"
-[ "$(pages "$T/r.pdf")" = 7 ] || fail "pages: $(pages "$T/r.pdf"), expected 7"
+[ "$(pages "$T/r.pdf")" = 8 ] || fail "pages: $(pages "$T/r.pdf"), expected 8"
 size "$T/r.pdf" | grep -q '^612 x 792 pts (letter)' || fail "page size: $(size "$T/r.pdf")"
 for title in "Summary: chaotic coverage and parameters" \
 	"Layout: holes at true size, numbered, with drills" \
@@ -65,12 +65,13 @@ for title in "Summary: chaotic coverage and parameters" \
 	"Fig. 10: radial distance of two starts against time" \
 	"Table I: hole interactions before the divergence" \
 	"Fig. 11: DFT of r over portions of the run, DC removed" \
-	"Parameters (as the paper's Appendix V)" "Pendulum length" "Cone apex half angle"; do
+	"Parameters (as the paper's Appendix V)" "Pendulum length" "Cone apex half angle" \
+	"The valve: J against the plenum pressure" "plenum pressure above ambient (Pa)"; do
 	has_text "$T/r.pdf" "$title"
 done
 # Each page carries its number.
-has_text "$T/r.pdf" "page 7 of 7"
-expect_err "wrote $T/r.pdf (7 pages)"
+has_text "$T/r.pdf" "page 8 of 8"
+expect_err "wrote $T/r.pdf (8 pages)"
 for f in summary fig06_layout fig06_trajectories releases fig07_radial fig08_radial_steps \
 	fig09_positions fig09_x_histogram fig09_y_histogram fig10_butterfly table1_interactions \
 	fig11_spectra; do
@@ -181,7 +182,7 @@ begin "report/paper: a4 pages"
 run report "$D" -o "$T/a4.pdf" $SHORT --paper a4
 expect_status 0
 size "$T/a4.pdf" | grep -q '^595.276 x 841.89 pts (A4)' || fail "page size: $(size "$T/a4.pdf")"
-[ "$(pages "$T/a4.pdf")" = 7 ] || fail "a4 pages"
+[ "$(pages "$T/a4.pdf")" = 8 ] || fail "a4 pages"
 end
 
 begin "report/stdout: -o - writes the PDF to standard output"

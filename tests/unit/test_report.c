@@ -242,7 +242,7 @@ static void test_report_design(void)
 	if (!r)
 		goto done;
 	const plenum_report_summary *s = plenum_report_get_summary(r);
-	CHECK_EQ_INT(s->pages, 7);
+	CHECK_EQ_INT(s->pages, 8);
 	CHECK(s->has_design && !s->has_track);
 	CHECK_EQ_INT(s->violations, 0);
 	/* J is evaluate's, bit for bit, for the same seed, releases and step. */
@@ -270,7 +270,7 @@ static void test_report_design(void)
 	CHECK(a.len > 1000 && !memcmp(a.data, "%PDF-", 5));
 	/* Seven letter pages, dated by the design (cairo writes the date with
 	 * or without the D: prefix by version). */
-	CHECK_EQ_INT(count(a.data, a.len, "/MediaBox [ 0 0 612 792 ]"), 7);
+	CHECK_EQ_INT(count(a.data, a.len, "/MediaBox [ 0 0 612 792 ]"), 8);
 	CHECK_EQ_INT(count(a.data, a.len, "/CreationDate (20261214") +
 	                 count(a.data, a.len, "/CreationDate (D:20261214"),
 	             1);
@@ -301,7 +301,7 @@ static void test_report_a4_without_date(void)
 	o.paper = PLENUM_PAPER_A4;
 	CHECK(plenum_report_new(&r, &d, NULL, &o) == 0);
 	if (r && plenum_report_pdf(r, &a) == 0) {
-		CHECK_EQ_INT(count(a.data, a.len, "/MediaBox [ 0 0 595.275591 841.889764 ]"), 7);
+		CHECK_EQ_INT(count(a.data, a.len, "/MediaBox [ 0 0 595.275591 841.889764 ]"), 8);
 		CHECK(count(a.data, a.len, "/CreationDate") == 0);
 	} else {
 		CHECK_MSG(0, "%s", plenum_error_message());
