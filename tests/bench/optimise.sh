@@ -1,6 +1,7 @@
 #!/bin/sh
 # tests/bench/optimise.sh PLENUM: the benchmark of `plenum optimise` (make
-# bench-optimise).  On designs/default-regulated.xml and designs/default.xml,
+# bench-optimise).  On designs/default.xml (the built device, its valve) and
+# designs/default-regulated.xml (its layout at a regulated 1500 Pa),
 # every algorithm over SEEDS seeds at the same budget of EVALS evaluations
 # (RELEASES releases x DURATION each, one thread per run, JOBS runs at a
 # time): held-out J (median and interquartile range), the seeds on which it
@@ -21,7 +22,7 @@ RANDOM_LAYOUTS=${RANDOM_LAYOUTS:-1000}
 JOBS=${JOBS:-2}
 OUTDIR=${OUTDIR:-build/bench-optimise}
 ALGS=${ALGS:-"isres crs2-lm esch mlsl-lds sbplx cobyla bobyqa random"}
-DESIGNS=${DESIGNS:-"default default"}
+DESIGNS=${DESIGNS:-"default default-regulated"}
 eval_opts="--releases $RELEASES --duration $DURATION --threads 1 --quiet"
 
 start=$(date +%s)
