@@ -196,3 +196,17 @@ run optimise "$ROOT/designs/default-regulated.xml" --releases 3 --duration 1s -o
 expect_status 1
 expect_no_file "$T/u.xml"
 end
+
+# The built device (designs/default.xml: 3 cfm behind a valve): a short
+# search's layout beats the design's own by at least 0.05 in J, both scored
+# over their valve curves on 64 releases the search never saw (stream 2).
+begin optimise_beats_the_built_device
+run optimise "$ROOT/designs/default.xml" --evals 100 --releases 32 --duration 30s --seed 1 --quiet -o "$T/built.xml"
+expect_status 0
+run evaluate --stream 2 --releases 64 --json "$ROOT/designs/default.xml" "$T/built.xml"
+expect_status 0
+j0=$(sed -n '1s/.*"objective":\([0-9.eE+-]*\).*/\1/p' "$T/out")
+j1=$(sed -n '2s/.*"objective":\([0-9.eE+-]*\).*/\1/p' "$T/out")
+echo "#   held-out J: designs/default.xml $j0, optimised $j1"
+awk -v a="$j0" -v b="$j1" 'BEGIN { exit !(b >= a + 0.05) }' || fail "optimised J $j1 is not 0.05 above the design's $j0"
+end
