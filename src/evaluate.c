@@ -239,6 +239,12 @@ int plenum_evaluate_releases(plenum_eval_result *out, plenum_eval_release *per_r
 		                  o.duration, PLENUM_J_SAMPLE_01 * 20);
 		goto done;
 	}
+	if (o.model == PLENUM_MODEL_DRIVEN) {
+		rc = plenum_error(PLENUM_EINPUT, "J scores releases from rest in a conservative field, and "
+		                                 "the driven model is not one (docs/driven.md): score with "
+		                                 "the physical model, simulate with the driven one");
+		goto done;
+	}
 	if (isnan(o.pressure) || o.pressure > 1e7) {
 		rc = plenum_error(PLENUM_EINPUT, "pressure setting %g Pa must be at most 10 MPa", o.pressure);
 		goto done;

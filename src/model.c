@@ -14,6 +14,7 @@ const char *plenum_model_kind_to_string(plenum_model_kind k)
 	switch (k) {
 	case PLENUM_MODEL_PHYSICAL: return "physical";
 	case PLENUM_MODEL_PAPER: return "paper";
+	case PLENUM_MODEL_DRIVEN: return "driven";
 	}
 	return "unknown";
 }
@@ -28,13 +29,18 @@ int plenum_model_kind_from_string(plenum_model_kind *out, const char *s)
 		*out = PLENUM_MODEL_PAPER;
 		return 0;
 	}
-	return plenum_error(PLENUM_EINPUT, "unknown model '%s' (expected physical or paper)",
+	if (s && !strcmp(s, "driven")) {
+		*out = PLENUM_MODEL_DRIVEN;
+		return 0;
+	}
+	return plenum_error(PLENUM_EINPUT, "unknown model '%s' (expected physical, paper or driven)",
 	                    s ? s : "");
 }
 
 const char *plenum_model_kind_integrator(plenum_model_kind k)
 {
-	return k == PLENUM_MODEL_PAPER ? "paper" : "verlet";
+	/* The driven model's force has no jumps to locate. */
+	return k == PLENUM_MODEL_PAPER ? "paper" : k == PLENUM_MODEL_DRIVEN ? "verlet-plain" : "verlet";
 }
 
 double plenum_model_kind_dt(plenum_model_kind k)
@@ -214,7 +220,7 @@ static int build_grid(plenum_model *m)
 	 * than an enormous one. */
 	double pad, nx, ny;
 	for (;;) {
-		pad = m->rc + 2.0 * cell;
+		pad = sqrt(m->sup2) + 2.0 * cell;
 		nx = ceil((x1 - x0 + 2.0 * pad) / cell);
 		ny = ceil((y1 - y0 + 2.0 * pad) / cell);
 		if (nx * ny <= 4e6)
@@ -236,7 +242,7 @@ static int build_grid(plenum_model *m)
 	/* A cell's true extent, widened by a hair so that rounding in the cell
 	 * index can never put a point outside the cell it is filed under. */
 	double eps = cell * 1e-6;
-	double reach = m->rc + PLENUM_GRID_NEAR * cell + eps;
+	double reach = sqrt(m->sup2) + PLENUM_GRID_NEAR * cell + eps;
 	int span = (int)ceil(reach / cell) + 1;
 	/* Two passes: count, then fill, walking each hole's neighbourhood. */
 	for (int pass = 0; pass < 2; pass++) {
@@ -331,7 +337,8 @@ int plenum_model_new(plenum_model **out, const plenum_design *d, const plenum_mo
 		rc = plenum_error(PLENUM_EINPUT, "damping quality factor must be positive (0 for none)");
 		goto done;
 	}
-	if (o.kind != PLENUM_MODEL_PHYSICAL && o.kind != PLENUM_MODEL_PAPER) {
+	if (o.kind != PLENUM_MODEL_PHYSICAL && o.kind != PLENUM_MODEL_PAPER &&
+	    o.kind != PLENUM_MODEL_DRIVEN) {
 		rc = plenum_error(PLENUM_EINPUT, "unknown model kind");
 		goto done;
 	}
@@ -353,6 +360,24 @@ int plenum_model_new(plenum_model **out, const plenum_design *d, const plenum_mo
 	m->gamma = o.damping_q > 0.0 ? sqrt(m->w2) / o.damping_q : 0.0;
 	m->rc = p->cone_radius;
 	m->rc2 = p->cone_radius * p->cone_radius;
+	m->sup2 = m->rc2;
+	if (o.kind == PLENUM_MODEL_DRIVEN) {
+		/* A round jet's momentum flux across it is close to a Gaussian of
+		 * standard deviation 0.6 b, b its velocity half-width; its share on
+		 * either side of an edge is then within 2.3 % of a smoothstep over
+		 * two standard deviations either side (docs/driven.md). */
+		double a = p->cone_half_angle;
+		double b_apex = PLENUM_JET_SPREAD * PLENUM_CONE_GAP;
+		double b_rim = PLENUM_JET_SPREAD * (PLENUM_CONE_GAP + m->rc / tan(a));
+		double w_apex = 2.0 * 0.6 * b_apex, w_rim = 2.0 * 0.6 * b_rim;
+		m->apex_inv = 1.0 / w_apex;
+		m->rim0 = m->rc - w_rim;
+		m->rim_inv = 1.0 / (2.0 * w_rim);
+		m->sup2 = (m->rc + w_rim) * (m->rc + w_rim);
+		m->half_angle = a;
+		m->inv_len = 1.0 / p->length;
+		m->inv_sin2a = 1.0 / sin(2.0 * a);
+	}
 	m->n = d->nholes;
 	size_t n = m->n + 1; /* and a sentinel that never acts, for padded lanes */
 	keys = malloc(n * sizeof *keys);
@@ -493,6 +518,31 @@ void plenum_model_accel(const plenum_model *m, double x, double y, double vx, do
 	*ay -= m->gamma * vy;
 }
 
+/* The driven jet's profile without the lean, integrated from rho out to its
+ * support's edge (Simpson's rule on 64 intervals): the hill whose slope it
+ * is.  The lean makes the field not conservative, so the driven model's
+ * energy is this potential's, and it changes as the jets work. */
+static double driven_profile(const plenum_model *m, double rho)
+{
+	double t = rho * m->apex_inv, s = t < 1.0 ? t * (2.0 - t) : 1.0;
+	double u = (rho - m->rim0) * m->rim_inv;
+	if (u > 0.0)
+		s *= u >= 1.0 ? 0.0 : 1.0 - u * u * (3.0 - 2.0 * u);
+	return s;
+}
+
+static double driven_hill(const plenum_model *m, double rho)
+{
+	double edge = sqrt(m->sup2);
+	if (!(rho < edge))
+		return 0.0;
+	enum { N = 64 };
+	double h = (edge - rho) / N, sum = driven_profile(m, rho) + driven_profile(m, edge);
+	for (int i = 1; i < N; i++)
+		sum += (i % 2 ? 4.0 : 2.0) * driven_profile(m, rho + i * h);
+	return sum * h / 3.0;
+}
+
 double plenum_model_potential(const plenum_model *m, double x, double y)
 {
 	double v = 0.5 * m->mass * m->w2 * (x * x + y * y);
@@ -502,7 +552,9 @@ double plenum_model_potential(const plenum_model *m, double x, double y)
 		uint32_t j = list[i];
 		double dx = x - m->hx[j], dy = y - m->hy[j];
 		double d2 = dx * dx + dy * dy;
-		if (d2 < m->rc2) {
+		if (m->kind == PLENUM_MODEL_DRIVEN) {
+			v += m->ha[j] * m->mass * driven_hill(m, sqrt(d2));
+		} else if (d2 < m->rc2) {
 			/* V_i = +-F_i (r_cone - rho): a cone-shaped hill (or well). */
 			double fs = m->ha[j] * m->mass;
 			v += fs * (m->rc - sqrt(d2));

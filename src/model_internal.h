@@ -23,6 +23,11 @@ struct plenum_model {
 	double gamma;    /* 1/s, damping rate omega / Q, 0 for none */
 	double mass;     /* kg, the effective mass at the tip */
 	double rc, rc2;  /* m, m^2: cone radius and its square */
+	/* The driven model's jet: its support (rc plus the rim's half-width)
+	 * squared, the inverse widths of its apex and rim, where the rim's fade
+	 * starts, and the cone's half-angle, 1 / L and 1 / sin(2 a) for the
+	 * tilt.  For the other models sup2 is rc2. */
+	double sup2, apex_inv, rim0, rim_inv, half_angle, inv_len, inv_sin2a;
 	double pressure; /* Pa absolute, the plenum pressure the jets see */
 	double wells;    /* J, sum of F_i r_cone (bounds the paper model's wells) */
 	size_t n;
@@ -98,6 +103,33 @@ static inline int plenum_model_jet(const plenum_model *m, size_t j, double x, do
 	return 1;
 }
 
+/* The driven model's push of hole j at (x, y), added to (*sx, *sy); returns
+ * whether the tip lies under its cone (for the membership signature).
+ * docs/driven.md derives each factor. */
+static inline int plenum_model_jet_driven_(const plenum_model *m, size_t j, double x, double y,
+                                           double *sx, double *sy)
+{
+	double dx = x - m->hx[j], dy = y - m->hy[j];
+	double d2 = dx * dx + dy * dy;
+	if (!(d2 < m->sup2) || !(d2 > 0.0))
+		return d2 < m->rc2;
+	double rho = sqrt(d2);
+	/* Near the apex the jet meets both sides of the cone: the net push
+	 * grows from 0 as the share on the far side shrinks. */
+	double t = rho * m->apex_inv, s = t < 1.0 ? t * (2.0 - t) : 1.0;
+	/* Across the rim the cone catches less and less of the jet. */
+	double u = (rho - m->rim0) * m->rim_inv;
+	if (u > 0.0)
+		s *= u >= 1.0 ? 0.0 : 1.0 - u * u * (3.0 - 2.0 * u);
+	/* The cone leans with the rod: the side facing the hole, toward -d,
+	 * meets the vertical jet at a - (that direction . r) / L. */
+	double lean = -(dx * x + dy * y) / rho * m->inv_len;
+	double f = m->ha[j] * s * sin(2.0 * (m->half_angle - lean)) * m->inv_sin2a / rho;
+	*sx += f * dx;
+	*sy += f * dy;
+	return d2 < m->rc2;
+}
+
 /* The position-dependent acceleration and the membership signature (the sum
  * of the keys of the holes whose cone covers the point) through every hole:
  * the plain scalar reference. */
@@ -106,6 +138,15 @@ static inline void plenum_model_accel_all(const plenum_model *m, double x, doubl
 {
 	double sx = 0.0, sy = 0.0, mn = m->rc2;
 	uint64_t s = 0;
+	if (m->kind == PLENUM_MODEL_DRIVEN) {
+		for (size_t j = 0; j < m->n; j++)
+			s += plenum_model_jet_driven_(m, j, x, y, &sx, &sy) ? m->key[j] : 0u;
+		*ax = sx - m->w2 * x;
+		*ay = sy - m->w2 * y;
+		*sig = s;
+		*md2 = mn;
+		return;
+	}
 	for (size_t j = 0; j < m->n; j++) {
 		double dx = x - m->hx[j];
 		double dy = y - m->hy[j];
@@ -136,6 +177,15 @@ static inline void plenum_model_accel_grid(const plenum_model *m, double x, doub
 	const uint32_t *list = plenum_model_cell(m, x, y, &cnt);
 	double sx = 0.0, sy = 0.0, mn = m->rc2;
 	uint64_t s = 0;
+	if (m->kind == PLENUM_MODEL_DRIVEN) {
+		for (uint32_t i = 0; i < cnt; i++)
+			s += plenum_model_jet_driven_(m, list[i], x, y, &sx, &sy) ? m->key[list[i]] : 0u;
+		*ax = sx - m->w2 * x;
+		*ay = sy - m->w2 * y;
+		*sig = s;
+		*md2 = mn;
+		return;
+	}
 	for (uint32_t i = 0; i < cnt; i++) {
 		uint32_t j = list[i];
 		double dx = x - m->hx[j];

@@ -22,16 +22,21 @@ extern "C" {
 /* physical: the jets push the cone away from each hole (a conservative
  *           field, V_i = F_i (r_cone - |r - h_i|) inside the cone).
  * paper:    the paper's program on purpose: the force points toward the
- *           hole (defect 1 of DESIGN.md), integrated by its scheme. */
-typedef enum { PLENUM_MODEL_PHYSICAL, PLENUM_MODEL_PAPER } plenum_model_kind;
+ *           hole (defect 1 of DESIGN.md), integrated by its scheme.
+ * driven:   jets of finite width, whose push fades smoothly across the
+ *           cone's rim and apex, on a cone that leans with the rod, so the
+ *           push depends on where the tip is and not only on the hole: a
+ *           field that is not conservative (docs/driven.md). */
+typedef enum { PLENUM_MODEL_PHYSICAL, PLENUM_MODEL_PAPER, PLENUM_MODEL_DRIVEN } plenum_model_kind;
 const char *plenum_model_kind_to_string(plenum_model_kind k);
 int plenum_model_kind_from_string(plenum_model_kind *out, const char *s);
 /* The integrator a model is meant for ("verlet", "paper") and its step. */
 const char *plenum_model_kind_integrator(plenum_model_kind k);
 /* The step (s) a model is meant for: 1 ms for physical (with the crossings
  * of cone boundaries located and the steps near an apex split, 1000 s over
- * designs/default.xml keep the energy to about 2e-4), the paper's 0.05 s
- * for paper. */
+ * designs/default-regulated.xml keep the energy to about 2e-4) and for
+ * driven (plain velocity Verlet: its force has no jumps), the paper's
+ * 0.05 s for paper. */
 double plenum_model_kind_dt(plenum_model_kind k);
 
 typedef struct {
@@ -52,6 +57,15 @@ typedef struct {
 /* The velocity coefficient of a drilled hole: the jet's speed over the
  * ideal sqrt(2 dP / rho) (0.97-0.99 for orifices and short tubes). */
 #define PLENUM_JET_CV 0.98
+/* The driven model's jet (docs/driven.md): the cone's apex hangs this far
+ * above the sheet, and a round jet's half-width grows by this much per unit
+ * of height (the spreading rate of a turbulent round jet). */
+#define PLENUM_CONE_GAP 0.005
+#define PLENUM_JET_SPREAD 0.094
+/* The quality factor the driven model takes when a design has no measured
+ * ring-down: the quadratic air drag on the cone at a 30 mm swing
+ * (docs/driven.md). */
+#define PLENUM_DRIVEN_Q 400.0
 
 /* N/m: the restoring force per metre of tip displacement of the rigid
  * pendulum, (m_rod / 2 + m_tip) g / L for small swings. */

@@ -412,7 +412,12 @@ int cmd_simulate(int argc, char **argv)
 		goto done;
 	if (!have_damping)
 		mo.damping_q = plenum_design_quality(&d);
-	if (mo.pressure < 0 && d.air.supply == PLENUM_SUPPLY_FLOW && mo.kind == PLENUM_MODEL_PHYSICAL)
+	if (!have_damping && mo.damping_q == 0 && mo.kind == PLENUM_MODEL_DRIVEN) {
+		mo.damping_q = PLENUM_DRIVEN_Q;
+		cli_error("damping: Q %g, the cone's air drag (no ring-down measured; --damping sets "
+		          "another)", mo.damping_q);
+	}
+	if (mo.pressure < 0 && d.air.supply == PLENUM_SUPPLY_FLOW && mo.kind != PLENUM_MODEL_PAPER)
 		cli_error("valve open: %.1f Pa above ambient (--pressure sets another; plenum evaluate "
 		          "recommends one)", plenum_design_max_pressure(&d));
 	if (plenum_model_new(&m, &d, &mo) < 0) {

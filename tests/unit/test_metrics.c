@@ -86,6 +86,58 @@ static void test_lyapunov(void)
 	plenum_design_free(&d);
 }
 
+/* A damped pendulum that settles: the Lyapunov exponent over 120 s after a
+ * 300 s settling, at Q 30 over designs/default-regulated.xml from (20, -30)
+ * mm.  In the driven model the jets fade smoothly and the tip comes to rest
+ * (below 0.1 /s, its speed below 1 um/s); in the physical model it settles
+ * on a cone's rim, where the push jumps, and chatters across it. */
+static double settled_lyapunov(plenum_model_kind k, double *speed)
+{
+	plenum_design d;
+	if (plenum_design_load(&d, "designs/default-regulated.xml", NULL) < 0) {
+		CHECK_MSG(0, "%s", plenum_error_message());
+		return NAN;
+	}
+	plenum_model *m = NULL;
+	plenum_model_options o = PLENUM_MODEL_OPTIONS_INIT;
+	o.kind = k;
+	o.damping_q = 30;
+	CHECK_EQ_INT(plenum_model_new(&m, &d, &o), 0);
+	plenum_design_free(&d);
+	if (!m)
+		return NAN;
+	const plenum_integrator *in = plenum_integrator_find(plenum_model_kind_integrator(k));
+	plenum_state a, b;
+	memset(&a, 0, sizeof a);
+	a.x = 0.02;
+	a.y = -0.03;
+	in->start(&a, m);
+	for (int i = 0; i < 300000; i++)
+		in->step(&a, m, 1e-3, NULL, NULL);
+	plenum_lyapunov l;
+	plenum_lyapunov_start(&l, 1e-8, m, in, &a, &b);
+	for (int i = 1; i <= 120000; i++) {
+		in->step(&a, m, 1e-3, NULL, NULL);
+		in->step(&b, m, 1e-3, NULL, NULL);
+		if (i % 250 == 0)
+			plenum_lyapunov_renormalise(&l, m, in, &a, &b, 0.25);
+	}
+	*speed = hypot(a.vx, a.vy);
+	plenum_model_free(m);
+	return plenum_lyapunov_exponent(&l);
+}
+
+static void test_at_rest_means_at_rest(void)
+{
+	double vd, vp;
+	double ld = settled_lyapunov(PLENUM_MODEL_DRIVEN, &vd);
+	double lp = settled_lyapunov(PLENUM_MODEL_PHYSICAL, &vp);
+	printf("#   settled at Q 30: driven lambda %.4f /s at %.2g m/s, physical %.4f /s at %.2g m/s\n",
+	       ld, vd, lp, vp);
+	CHECK_MSG(ld < 0.1, "driven: lambda %g /s at rest", ld);
+	CHECK_MSG(vd < 1e-6, "driven: still moving at %g m/s", vd);
+}
+
 static void test_zero_one(void)
 {
 	enum { N = 2000 };
@@ -228,6 +280,7 @@ int main(void)
 {
 	RUN(test_coverage);
 	RUN(test_lyapunov);
+	RUN(test_at_rest_means_at_rest);
 	RUN(test_zero_one);
 	RUN(test_zero_one_at_horizon);
 	RUN(test_spectrum);

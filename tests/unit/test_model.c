@@ -41,7 +41,7 @@ static void test_kind_names(void)
 	CHECK_EQ_INT(k, PLENUM_MODEL_PHYSICAL);
 	CHECK_STR(plenum_model_kind_to_string(PLENUM_MODEL_PAPER), "paper");
 	CHECK(plenum_model_kind_from_string(&k, "magnetic") == PLENUM_EINPUT);
-	CHECK_CONTAINS(plenum_error_message(), "physical or paper");
+	CHECK_CONTAINS(plenum_error_message(), "physical, paper or driven");
 	CHECK_STR(plenum_model_kind_integrator(PLENUM_MODEL_PAPER), "paper");
 	CHECK_NEAR(plenum_model_kind_dt(PLENUM_MODEL_PAPER), 0.05, 0);
 }
@@ -422,12 +422,74 @@ static void test_bad_parameters(void)
 	plenum_design_free(&d);
 }
 
+/* The driven model's jet has no jumps: its push fades across the rim and
+ * the apex; with the tip at the rest point the cone does not lean and the
+ * push inside the cone is the physical model's; the lean makes the field
+ * not conservative, so a loop that is not centred on the rest point gets
+ * work from it. */
+static void test_driven_jet(void)
+{
+	plenum_design d;
+	device(&d);
+	plenum_design_clear_holes(&d);
+	plenum_design_add_hole(&d, 1, 0.010, 0.0, 30);
+	plenum_model *mp = NULL, *md = NULL;
+	plenum_model_options o = PLENUM_MODEL_OPTIONS_INIT;
+	CHECK_EQ_INT(plenum_model_new(&mp, &d, &o), 0);
+	o.kind = PLENUM_MODEL_DRIVEN;
+	CHECK_EQ_INT(plenum_model_new(&md, &d, &o), 0);
+	CHECK_STR(plenum_model_kind_integrator(PLENUM_MODEL_DRIVEN), "verlet-plain");
+	double ax, ay, bx, by;
+	/* At the origin: 10 mm from the hole, no lean. */
+	plenum_model_accel(mp, 0, 0, 0, 0, &ax, &ay);
+	plenum_model_accel(md, 0, 0, 0, 0, &bx, &by);
+	CHECK_NEAR(bx, ax, 1e-12);
+	CHECK_NEAR(by, 0.0, 1e-15);
+	/* Continuous everywhere: along a line through the hole's centre and
+	 * across the rim, no step between neighbours 1 um apart exceeds what
+	 * the steepest slope of the fade gives. */
+	double F = fabs(ax), worst = 0, prev = 0;
+	for (int i = 0; i <= 40000; i++) {
+		double x = 0.010 + (i - 20000) * 1e-6, a;
+		plenum_model_accel(md, x, 0.003, 0, 0, &a, &ay);
+		a += 9.8 / 0.445 * x;
+		if (i)
+			worst = fmax(worst, fabs(a - prev));
+		prev = a;
+	}
+	printf("#   largest step of the driven push over 1 um: %.3g of the jet's %.3g m/s^2\n", worst, F);
+	CHECK(worst < 0.01 * F);
+	/* Across the rim the physical push jumps by all of F. */
+	plenum_model_accel(mp, 0.010 + 0.019 - 1e-7, 0, 0, 0, &ax, &ay);
+	plenum_model_accel(mp, 0.010 + 0.019 + 1e-7, 0, 0, 0, &bx, &by);
+	CHECK(fabs(ax - bx) > 0.9 * F);
+	/* Work around a loop off the rest point: the field is not conservative. */
+	/* (A loop symmetric about the line through the hole and the rest point
+	 * gets none: the curl is odd across that line.) */
+	double W = 0, Wc = 0, cx = 0.004, cy = 0.006, R = 0.012;
+	for (int i = 0; i < 20000; i++) {
+		double t = 2 * M_PI * (i + 0.5) / 20000, x = cx + R * cos(t), y = cy + 0.5 * R * sin(t);
+		double tx = -R * sin(t), ty = 0.5 * R * cos(t);
+		plenum_model_accel(md, x, y, 0, 0, &ax, &ay);
+		W += (ax * tx + ay * ty) * 2 * M_PI / 20000;
+		plenum_model_accel(mp, x, y, 0, 0, &ax, &ay);
+		Wc += (ax * tx + ay * ty) * 2 * M_PI / 20000;
+	}
+	printf("#   work per unit mass around an off-centre ellipse: driven %.3g, physical %.3g J/kg\n", W, Wc);
+	CHECK(fabs(W) > 1e-6);
+	CHECK(fabs(Wc) < 1e-3 * fabs(W) || fabs(Wc) < 1e-9);
+	plenum_model_free(mp);
+	plenum_model_free(md);
+	plenum_design_free(&d);
+}
+
 int main(void)
 {
 	RUN(test_kind_names);
 	RUN(test_jet_force);
 	RUN(test_rigid_pendulum);
 	RUN(test_calibration);
+	RUN(test_driven_jet);
 	RUN(test_directions);
 	RUN(test_potential);
 	RUN(test_canonical_order);
