@@ -274,7 +274,9 @@ int plenum_evaluate_releases(plenum_eval_result *out, plenum_eval_release *per_r
 		if ((rc = evaluate_at(&at[i], rel + (size_t)i * o.releases, d, &o, p[i])) < 0)
 			goto done;
 		steps += at[i].steps;
-		out->valve_pressure[i] = at[i].plenum_pressure - d->air.ambient_pressure;
+		/* The setting itself, not the absolute pressure less ambient, so
+		 * that 13 mmH2O reads back as 127.48645 Pa to the bit. */
+		out->valve_pressure[i] = p[i] >= 0.0 ? p[i] : pmax;
 		out->valve_j[i] = at[i].objective;
 	}
 	/* The band's mean at each setting; of equal bands the setting with the

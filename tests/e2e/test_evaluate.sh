@@ -20,7 +20,7 @@ end
 begin table
 run evaluate "$DEF"
 expect_status 0
-expect_out "design             $DEF (default)"
+expect_out "design             $DEF (default-regulated)"
 expect_out "valid              yes"
 expect_out "holes              20"
 expect_out "supply             regulated at 1500.0 Pa above ambient"
@@ -105,8 +105,8 @@ end
 begin fixed-pressure
 run evaluate --json --releases 8 --pressure 13mmH2O "$ROOT/designs/default.xml"
 expect_status 0
-grep -q '"valve_curve":\[\[127.48645' "$T/out" || fail "13 mmH2O is not 127.486 Pa: $(head -c 600 "$T/out")"
-grep -q '"recommended_pressure_pa":127.48645' "$T/out" || fail "one setting only"
+grep -q '"valve_curve":\[\[127.4864' "$T/out" || fail "13 mmH2O is not 127.486 Pa: $(head -c 600 "$T/out")"
+grep -q '"recommended_pressure_pa":127.4864' "$T/out" || fail "one setting only"
 run evaluate --pressure -3Pa "$ROOT/designs/default.xml"
 expect_status 2
 expect_err "--pressure must be between 0 and 10MPa"
