@@ -1,15 +1,12 @@
-/* src/common.c: the thread-local last error, byte buffers, whole-file reads
- * and atomic writes (temporary file in the same folder, then rename). */
+/* src/common.c: the thread-local last error, byte buffers and whole-file
+ * reads (writes are in output.c). */
 #include <errno.h>
-#include <fcntl.h>
 #include <locale.h>
-#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <unistd.h>
 #include "plenum/common.h"
 #include "c_locale.h"
 
@@ -178,142 +175,6 @@ done:
 	if (f != stdin)
 		fclose(f);
 	return rc;
-}
-
-/* Temporary files of atomic writes in progress, so that a signal handler can
- * remove them.  A fixed table keeps the handler async-signal-safe. */
-#define ATOMIC_SLOTS 16
-static char *volatile atomic_tmp[ATOMIC_SLOTS];
-static pthread_mutex_t atomic_lock = PTHREAD_MUTEX_INITIALIZER;
-
-static void atomic_register(char *tmp)
-{
-	pthread_mutex_lock(&atomic_lock);
-	for (int i = 0; i < ATOMIC_SLOTS; i++)
-		if (!atomic_tmp[i]) {
-			atomic_tmp[i] = tmp;
-			break;
-		}
-	pthread_mutex_unlock(&atomic_lock);
-}
-
-static void atomic_unregister(const char *tmp)
-{
-	pthread_mutex_lock(&atomic_lock);
-	for (int i = 0; i < ATOMIC_SLOTS; i++)
-		if (atomic_tmp[i] == tmp)
-			atomic_tmp[i] = NULL;
-	pthread_mutex_unlock(&atomic_lock);
-}
-
-void plenum_atomic_cleanup_signal(void)
-{
-	for (int i = 0; i < ATOMIC_SLOTS; i++) {
-		char *t = atomic_tmp[i];
-		if (t)
-			unlink(t);
-	}
-}
-
-int plenum_atomic_open(plenum_atomic_file *af, const char *path)
-{
-	af->f = NULL;
-	af->path = NULL;
-	af->tmp = NULL;
-	if (!strcmp(path, "-")) {
-		af->f = stdout;
-		return 0;
-	}
-	size_t n = strlen(path);
-	af->path = malloc(n + 1);
-	af->tmp = malloc(n + 32);
-	if (!af->path || !af->tmp) {
-		free(af->path);
-		free(af->tmp);
-		af->path = af->tmp = NULL;
-		return plenum_error(PLENUM_ENOMEM, "out of memory");
-	}
-	memcpy(af->path, path, n + 1);
-	/* The temporary file sits in the target's folder so rename is atomic. */
-	const char *slash = strrchr(path, '/');
-	size_t dirlen = slash ? (size_t)(slash - path) + 1 : 0;
-	memcpy(af->tmp, path, dirlen);
-	snprintf(af->tmp + dirlen, n + 32 - dirlen, ".%s.XXXXXX", path + dirlen);
-	int fd = mkstemp(af->tmp);
-	if (fd < 0) {
-		int e = errno;
-		free(af->path);
-		free(af->tmp);
-		af->path = af->tmp = NULL;
-		return plenum_error(PLENUM_EIO, "%s: cannot write: %s", path, strerror(e));
-	}
-	atomic_register(af->tmp);
-	fchmod(fd, 0644);
-	af->f = fdopen(fd, "wb");
-	if (!af->f) {
-		int e = errno;
-		close(fd);
-		plenum_atomic_abort(af);
-		return plenum_error(PLENUM_EIO, "%s: cannot write: %s", path, strerror(e));
-	}
-	return 0;
-}
-
-int plenum_atomic_commit(plenum_atomic_file *af)
-{
-	int rc = 0;
-	if (!af->tmp) {
-		if (af->f && fflush(af->f) != 0)
-			rc = plenum_error(PLENUM_EIO, "standard output: write error: %s", strerror(errno));
-		af->f = NULL;
-		return rc;
-	}
-	int bad = ferror(af->f);
-	if (fflush(af->f) != 0 || bad || fsync(fileno(af->f)) != 0) {
-		rc = plenum_error(PLENUM_EIO, "%s: write error: %s", af->path, strerror(errno));
-		plenum_atomic_abort(af);
-		return rc;
-	}
-	fclose(af->f);
-	af->f = NULL;
-	if (rename(af->tmp, af->path) != 0) {
-		rc = plenum_error(PLENUM_EIO, "%s: cannot rename into place: %s", af->path, strerror(errno));
-		plenum_atomic_abort(af);
-		return rc;
-	}
-	atomic_unregister(af->tmp);
-	free(af->tmp);
-	free(af->path);
-	af->tmp = af->path = NULL;
-	return 0;
-}
-
-void plenum_atomic_abort(plenum_atomic_file *af)
-{
-	if (af->tmp) {
-		if (af->f)
-			fclose(af->f);
-		unlink(af->tmp);
-		atomic_unregister(af->tmp);
-	}
-	free(af->tmp);
-	free(af->path);
-	af->f = NULL;
-	af->tmp = af->path = NULL;
-}
-
-int plenum_write_file_atomic(const char *path, const void *data, size_t len)
-{
-	plenum_atomic_file af = PLENUM_ATOMIC_FILE_INIT;
-	int rc = plenum_atomic_open(&af, path);
-	if (rc < 0)
-		return rc;
-	if (len && fwrite(data, 1, len, af.f) != len) {
-		rc = plenum_error(PLENUM_EIO, "%s: write error: %s", path, strerror(errno));
-		plenum_atomic_abort(&af);
-		return rc;
-	}
-	return plenum_atomic_commit(&af);
 }
 
 const char *plenum_path_extension(const char *path, char *buf, size_t n)

@@ -1222,6 +1222,8 @@ int plenum_report_write_data(const plenum_report *r, const char *dir)
 		}
 		plenum_buf_free(&path);
 	}
+	for (size_t i = 0; i < opened && rc == 0; i++)
+		rc = plenum_atomic_flush(&af[i]);
 	for (size_t i = 0; i < opened; i++) {
 		if (rc == 0)
 			rc = plenum_atomic_commit(&af[i]);

@@ -1,10 +1,12 @@
 /* plenum/common.h: status codes, the thread-local last error, growable
- * buffers and atomic file output shared by every module. */
+ * buffers and whole-file reads shared by every module; output.h, included
+ * here, is where every module writes. */
 #ifndef PLENUM_COMMON_H
 #define PLENUM_COMMON_H
 
 #include <stddef.h>
 #include <stdio.h>
+#include "plenum/output.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -52,25 +54,6 @@ void plenum_buf_free(plenum_buf *b);
 /* Reads a whole file (or standard input for "-") into out, refusing files
  * larger than max_bytes.  The caller frees out. */
 int plenum_read_file(plenum_buf *out, const char *path, size_t max_bytes);
-
-/* Writes data to path through a temporary file in the same folder that is
- * renamed into place, so that a failure leaves the old file or none.
- * path "-" writes to standard output. */
-int plenum_write_file_atomic(const char *path, const void *data, size_t len);
-
-/* Streaming form of the same: open, write to f, then commit or abort. */
-typedef struct {
-	FILE *f;
-	char *path;
-	char *tmp;  /* NULL for standard output */
-} plenum_atomic_file;
-#define PLENUM_ATOMIC_FILE_INIT {NULL, NULL, NULL}
-int plenum_atomic_open(plenum_atomic_file *af, const char *path);
-int plenum_atomic_commit(plenum_atomic_file *af);
-void plenum_atomic_abort(plenum_atomic_file *af);
-/* Removes the temporary files of every atomic write in progress; safe to
- * call from a signal handler. */
-void plenum_atomic_cleanup_signal(void);
 
 /* The extension of path in lower case without the dot ("" if none), written
  * into buf of size n. */

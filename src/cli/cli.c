@@ -1,5 +1,6 @@
 /* src/cli/cli.c: messages, option values and design loading shared by the
  * commands. */
+#include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -48,6 +49,38 @@ void cli_warn_cb(const char *message, void *payload)
 {
 	(void)payload;
 	cli_warn("%s", message);
+}
+
+/* A stream's error flag outlives the errno of the write that failed; the
+ * reason is then unknown, but the failure is not. */
+static int stdout_failed(int bad, int e)
+{
+	if (e)
+		cli_error("standard output: write error: %s", strerror(e));
+	else
+		cli_error("standard output: write error%s", bad ? "" : " on close");
+	return CLI_FAIL;
+}
+
+int cli_flush_stdout(void)
+{
+	int bad = ferror(stdout);
+	if (fflush(stdout) != 0)
+		return stdout_failed(bad, errno);
+	return bad ? stdout_failed(bad, 0) : CLI_OK;
+}
+
+int cli_finish_stdout(void)
+{
+	int bad = ferror(stdout);
+	if (fflush(stdout) != 0) {
+		int e = errno;
+		fclose(stdout);
+		return stdout_failed(bad, e);
+	}
+	if (fclose(stdout) != 0 || bad)
+		return stdout_failed(bad, bad ? 0 : errno);
+	return CLI_OK;
 }
 
 int cli_stderr_is_tty(void)

@@ -24,6 +24,14 @@ void cli_lib_error(void);
 int cli_usage(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* A warning callback for plenum_load_options. */
 void cli_warn_cb(const char *message, void *payload);
+/* Flushes and closes standard output, checking both; on failure prints
+ * why and returns CLI_FAIL.  main() calls it after every command, so no
+ * command can end 0 with its output lost. */
+int cli_finish_stdout(void);
+/* Flushes standard output now; on failure prints why and returns CLI_FAIL.
+ * For commands that print as they go, so that they stop at the first
+ * failure with its reason. */
+int cli_flush_stdout(void);
 /* Is stderr a terminal (for live progress lines)? */
 int cli_stderr_is_tty(void);
 

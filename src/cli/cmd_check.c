@@ -73,6 +73,8 @@ int cmd_check(int argc, char **argv)
 		}
 		plenum_violations_free(&v);
 		plenum_design_free(&d);
+		if (cli_flush_stdout() != CLI_OK)
+			return CLI_FAIL;
 	}
 	if (invalid && argc - optind > 1)
 		cli_error("%d of %d designs are invalid", invalid, argc - optind);

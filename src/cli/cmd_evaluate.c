@@ -351,9 +351,13 @@ int cmd_evaluate(int argc, char **argv)
 				print_json(&p);
 			else
 				print_table(&p, i == optind);
-			fflush(stdout);
 			if (viol.count)
 				status = CLI_FAIL;
+			if (cli_flush_stdout() != CLI_OK) {
+				plenum_violations_free(&viol);
+				plenum_design_free(&d);
+				return CLI_FAIL;
+			}
 		}
 		plenum_violations_free(&viol);
 		plenum_design_free(&d);

@@ -324,7 +324,16 @@ int cmd_optimise(int argc, char **argv)
 		}
 	}
 	st.out = out;
-	st.checkpoints = strcmp(out, "-") != 0;
+	/* Only a file takes checkpoints: a device, FIFO or standard output gets
+	 * the one final design.  A target that cannot be written fails now,
+	 * not after the search. */
+	plenum_output_kind out_kind;
+	if (plenum_output_kind_of(&out_kind, out) < 0) {
+		cli_lib_error();
+		status = CLI_FAIL;
+		goto done;
+	}
+	st.checkpoints = out_kind == PLENUM_OUTPUT_FILE;
 	st.live = !quiet && cli_stderr_is_tty();
 	st.time_limit = time_limit;
 	st.first_eval = oo.evaluations_done;

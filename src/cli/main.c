@@ -63,11 +63,11 @@ int main(int argc, char **argv)
 	}
 	if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
 		usage(stdout);
-		return CLI_OK;
+		return cli_finish_stdout();
 	}
 	if (!strcmp(argv[1], "--version")) {
 		printf("plenum %s\n", PLENUM_VERSION);
-		return CLI_OK;
+		return cli_finish_stdout();
 	}
 	/* Commands that stop cleanly on a signal install their own handlers;
 	 * for the rest, an interrupted write leaves no temporary file behind. */
@@ -104,7 +104,11 @@ int main(int argc, char **argv)
 	for (const cli_command *c = cli_commands; c->name; c++) {
 		if (strcmp(c->name, argv[1]))
 			continue;
-		return c->run(argc - 1, argv + 1);
+		int status = c->run(argc - 1, argv + 1);
+		/* A command whose output was lost has failed, whatever it did. */
+		if (cli_finish_stdout() != CLI_OK && status == CLI_OK)
+			status = CLI_FAIL;
+		return status;
 	}
 	cli_error("unknown command '%s'; `plenum --help` lists the commands", argv[1]);
 	return CLI_USAGE;
