@@ -410,10 +410,7 @@ static int send_fd(int fd, const char *data, size_t len, const char *name, int o
 			continue;
 		if (n < 0) {
 			broken = errno == EPIPE;
-			if (broken)
-				rc = plenum_error(PLENUM_EIO, "%s: write error: the reader closed it after %zu "
-				                  "of %zu bytes", name, done, len);
-			else if (done)
+			if (done)
 				rc = plenum_error(PLENUM_EIO, "%s: write error after %zu of %zu bytes: %s", name,
 				                  done, len, strerror(errno));
 			else
@@ -428,13 +425,19 @@ static int send_fd(int fd, const char *data, size_t len, const char *name, int o
 		}
 	}
 	if (own_pipe) {
-		if (broken && !was_pending) {
+		/* A reader that leaves during a write makes it return short and
+		 * still raises SIGPIPE: taken here, it is the reason. */
+		if (!was_pending && sigpending(&pending) == 0 && sigismember(&pending, SIGPIPE) == 1) {
 			struct timespec zero = {0, 0};
 			while (sigtimedwait(&pipe_set, NULL, &zero) < 0 && errno == EINTR)
 				;
+			broken = 1;
 		}
 		pthread_sigmask(SIG_SETMASK, &old, NULL);
 	}
+	if (broken && done < len)
+		rc = plenum_error(PLENUM_EIO, "%s: write error: the reader closed it after %zu of %zu "
+		                  "bytes", name, done, len);
 	return rc;
 }
 

@@ -38,7 +38,8 @@ build)
 	;;
 test)
 	for pair in pdfinfo:poppler-utils pdftoppm:poppler-utils rsvg-convert:librsvg2-bin \
-	            qpdf:qpdf valgrind:valgrind clang:clang node:nodejs npm:npm; do
+	            qpdf:qpdf valgrind:valgrind clang:clang node:nodejs npm:npm \
+	            socat:socat; do
 		cmd=${pair%%:*}
 		deb=${pair#*:}
 		command -v "$cmd" >/dev/null 2>&1 || case " $need " in *" $deb "*) ;; *) add "$deb" ;; esac

@@ -454,7 +454,12 @@ int cmd_simulate(int argc, char **argv)
 	default: rc = write_plot(out, fmt, &d, m, &a, have_compare ? &b : NULL, diverge); break;
 	}
 	if (rc < 0) {
-		cli_error("%s: %s", out, plenum_error_message());
+		/* The output module's messages name the output already. */
+		const char *msg = plenum_error_message();
+		if (!strncmp(msg, out, strlen(out)) || !strncmp(msg, "standard output", 15))
+			cli_lib_error();
+		else
+			cli_error("%s: %s", out, msg);
 		goto done;
 	}
 	status = CLI_OK;
