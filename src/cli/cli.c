@@ -51,14 +51,20 @@ void cli_warn_cb(const char *message, void *payload)
 	cli_warn("%s", message);
 }
 
+/* Set once a failure of standard output has been reported. */
+static int stdout_reported;
+
 /* A stream's error flag outlives the errno of the write that failed; the
  * reason is then unknown, but the failure is not. */
-static int stdout_failed(int bad, int e)
+static int stdout_failed(int e)
 {
-	if (e)
-		cli_error("standard output: write error: %s", strerror(e));
-	else
-		cli_error("standard output: write error%s", bad ? "" : " on close");
+	if (!stdout_reported) {
+		if (e)
+			cli_error("standard output: write error: %s", strerror(e));
+		else
+			cli_error("standard output: write error");
+	}
+	stdout_reported = 1;
 	return CLI_FAIL;
 }
 
@@ -66,8 +72,8 @@ int cli_flush_stdout(void)
 {
 	int bad = ferror(stdout);
 	if (fflush(stdout) != 0)
-		return stdout_failed(bad, errno);
-	return bad ? stdout_failed(bad, 0) : CLI_OK;
+		return stdout_failed(errno);
+	return bad ? stdout_failed(0) : CLI_OK;
 }
 
 int cli_finish_stdout(void)
@@ -76,11 +82,12 @@ int cli_finish_stdout(void)
 	if (fflush(stdout) != 0) {
 		int e = errno;
 		fclose(stdout);
-		return stdout_failed(bad, e);
+		return stdout_failed(e);
 	}
-	if (fclose(stdout) != 0 || bad)
-		return stdout_failed(bad, bad ? 0 : errno);
-	return CLI_OK;
+	/* A closed descriptor 1 (`>&-`) lost nothing once the flush succeeded. */
+	if (fclose(stdout) != 0 && !bad && errno != EBADF)
+		return stdout_failed(errno);
+	return bad ? stdout_failed(0) : CLI_OK;
 }
 
 int cli_stderr_is_tty(void)

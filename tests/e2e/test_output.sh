@@ -251,6 +251,14 @@ run gcode "$D" -o kept.ngc
 expect_status 0
 [ "$(stat -c %a kept.ngc)" = 604 ] || fail "kept.ngc's mode became $(stat -c %a kept.ngc)"
 cmp -s kept.ngc ref.gcode.ngc || fail "kept.ngc was not updated"
+if [ "$(id -u)" = 0 ]; then
+	printf 'old\n' > theirs.ngc
+	chown nobody:nogroup theirs.ngc && chmod 664 theirs.ngc
+	run gcode "$D" -o theirs.ngc
+	expect_status 0
+	[ "$(stat -c %U:%G:%a theirs.ngc)" = nobody:nogroup:664 ] ||
+		fail "root's replacement of nobody's file is $(stat -c %U:%G:%a theirs.ngc)"
+fi
 ( umask 077; "$PLENUM" gcode "$D" -o private.ngc 2>/dev/null )
 [ "$(stat -c %a private.ngc)" = 600 ] || fail "a new file under umask 077 has mode $(stat -c %a private.ngc)"
 ( umask 022; "$PLENUM" gcode "$D" -o public.ngc 2>/dev/null )
@@ -284,6 +292,8 @@ done
 end
 
 begin stdout_to_a_pipe_and_a_file_still_work
+"$PLENUM" gcode "$D" -o closed.ngc >&- 2>/dev/null
+[ $? -eq 0 ] && cmp -s closed.ngc ref.gcode.ngc || fail "a command that prints nothing failed with standard output closed"
 "$PLENUM" check "$D" > c.out 2>/dev/null
 [ $? -eq 0 ] && grep -q 'valid: 5 holes' c.out || fail "check to a file: $(cat c.out)"
 "$PLENUM" evaluate "$D" --releases 2 --duration 10s --json 2>/dev/null | cat > e.json
