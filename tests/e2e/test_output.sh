@@ -22,11 +22,28 @@ trun() {
 	timeout 60 "$PLENUM" "$@" > "$T/out" 2> "$T/err" < /dev/null
 	status=$?
 }
-# reap PID: waits for a reader that plenum's write ends; after a failed run
-# nothing may have opened its end, so it is stopped instead.
+# reap PID TEST PATH: waits for a reader that plenum's write ends; after a
+# failed run, or one that replaced PATH (test TEST PATH fails), nothing
+# wrote to the reader's end, so the reader is stopped instead.
 reap() {
-	[ "$status" -eq 0 ] || kill "$1" 2>/dev/null
+	{ [ "$status" -eq 0 ] && test "$2" "$3"; } || kill "$1" 2>/dev/null
 	wait "$1" 2>/dev/null
+}
+
+# Device nodes of the test's own where it may make them (root), so that a
+# regression replaces those and never the system's; the few checks on
+# /dev/full and /dev/stdout themselves put them back if they were replaced.
+FULL=""
+mknod "$T/full-dev" c 1 7 2>/dev/null && FULL=$T/full-dev
+guard_system_nodes() {
+	if [ ! -c /dev/full ]; then
+		rm -f /dev/full && mknod -m 666 /dev/full c 1 7
+		fail "/dev/full was replaced (it has been made again)"
+	fi
+	if [ ! -L /dev/stdout ]; then
+		rm -f /dev/stdout && ln -s /proc/self/fd/1 /dev/stdout
+		fail "/dev/stdout was replaced (it has been made again)"
+	fi
 }
 
 # A frame for track: a 4 x 4 px blob on a dark 64 x 48 background.
@@ -70,7 +87,7 @@ for c in $COMMANDS; do
 	timeout 60 cat "fifo.$e" > got &
 	reader=$!
 	trun $(cmd_args $c "fifo.$e")
-	reap "$reader"
+	reap "$reader" -p "fifo.$e"
 	expect_status 0
 	expect_no_crash
 	test -p "fifo.$e" || fail "fifo.$e is no longer a FIFO"
@@ -80,24 +97,31 @@ for c in $COMMANDS; do
 
 	begin "character_device_written_in_place/$c"
 	rm -f "null.$e"
-	if mknod "null.$e" c 1 3 2>/dev/null; then dev="null.$e"; else dev=/dev/null; fi
-	run $(cmd_args $c "$dev")
-	expect_status 0
-	test -c "$dev" || fail "$dev is no longer a character device"
-	[ -s "$dev" ] && fail "$dev holds data: it was replaced by a file"
+	if mknod "null.$e" c 1 3 2>/dev/null; then
+		run $(cmd_args $c "null.$e")
+		expect_status 0
+		test -c "null.$e" || fail "null.$e is no longer a character device"
+		[ -s "null.$e" ] && fail "null.$e holds data: it was replaced by a file"
+	else
+		echo "# skipped: mknod refused (the FIFO and the pty stand for devices)"
+	fi
 	end
 
 	# Through a link, so that the name carries the extension that the
 	# commands read the format from.
-	begin "dev_full_exit_1_and_survives/$c"
-	rm -f "full.$e"
-	ln -s /dev/full "full.$e"
-	run $(cmd_args $c "full.$e")
-	expect_status 1
-	expect_err "plenum: full.$e (a link to /dev/full): write error: No space left on device"
-	expect_no_crash
-	test -L "full.$e" || fail "the link full.$e was replaced"
-	test -c /dev/full || fail "/dev/full is no longer a character device"
+	begin "full_device_exit_1_and_survives/$c"
+	if [ -n "$FULL" ]; then
+		rm -f "full.$e"
+		ln -s "$FULL" "full.$e"
+		run $(cmd_args $c "full.$e")
+		expect_status 1
+		expect_err "plenum: full.$e (a link to $FULL): write error: No space left on device"
+		expect_no_crash
+		test -L "full.$e" || fail "the link full.$e was replaced"
+		test -c "$FULL" || fail "$FULL is no longer a character device"
+	else
+		echo "# skipped: mknod refused; /dev/full is checked below"
+	fi
 	end
 done
 
@@ -106,7 +130,7 @@ for c in convert simulate template gcode; do
 	run $(cmd_args $c /dev/full)
 	expect_status 1
 	expect_err "plenum: /dev/full: write error: No space left on device"
-	test -c /dev/full || fail "/dev/full is no longer a character device"
+	guard_system_nodes
 done
 end
 
@@ -136,7 +160,7 @@ if command -v socat >/dev/null 2>&1; then
 	reader=$!
 	sleep 0.2
 	trun gcode "$D" -o ttyA
-	reap "$reader"
+	reap "$reader" -c ttyA
 	expect_status 0
 	test -L ttyA || fail "the link ttyA to the pty is no longer a link"
 	test -c ttyA || fail "ttyA no longer leads to a character device"
@@ -233,14 +257,13 @@ test -L dirlink || fail "dirlink was replaced"
 end
 
 begin block_device_refused
-blk=$(find /dev -maxdepth 1 -type b 2>/dev/null | head -n 1)
-if [ -n "$blk" ]; then
-	run gcode "$D" -o "$blk"
+if mknod blk b 7 0 2>/dev/null; then
+	run gcode "$D" -o blk
 	expect_status 1
-	expect_err "$blk: is a block device"
-	test -b "$blk" || fail "$blk is no longer a block device"
+	expect_err "blk: is a block device"
+	test -b blk || fail "blk is no longer a block device"
 else
-	echo "# skipped: no block device in /dev"
+	echo "# skipped: mknod refused"
 fi
 end
 
@@ -276,6 +299,7 @@ cmp -s so3.ngc ref.gcode.ngc || fail "-o /dev/stdout into a pipe differs"
 "$PLENUM" gcode "$D" -o /dev/stdout > /dev/full 2> err
 [ $? -eq 1 ] || fail "-o /dev/stdout to /dev/full did not exit 1"
 grep -q "No space left on device" err || fail "no reason given: $(cat err)"
+guard_system_nodes
 end
 
 begin stdout_write_errors_exit_1

@@ -1,6 +1,6 @@
 # tests/valgrind.sh's extra for each design $d (named $n): the output
 # module's other paths, a link followed to its target, a FIFO with a
-# reader, /dev/full (exit 1) and standard output to /dev/full.
+# reader, a full device (exit 1) and standard output to /dev/full.
 rm -f "$tmp/real.ngc" "$tmp/link.ngc" "$tmp/fifo.ngc"
 ln -s real.ngc "$tmp/link.ngc"
 vgrun "output-link/$n" gcode "$d" -o "$tmp/link.ngc"
@@ -8,7 +8,10 @@ mkfifo "$tmp/fifo.ngc"
 timeout 120 cat "$tmp/fifo.ngc" > /dev/null &
 vgrun "output-fifo/$n" gcode "$d" -o "$tmp/fifo.ngc"
 wait
-vgrun "output-dev-full/$n" gcode "$d" -o /dev/full
+rm -f "$tmp/full"
+if mknod "$tmp/full" c 1 7 2>/dev/null; then
+	vgrun "output-full-device/$n" gcode "$d" -o "$tmp/full"
+fi
 $vg "$plenum" check "$d" > /dev/full 2> "$tmp/err"
 if [ $? -eq 99 ]; then
 	echo "FAIL valgrind/output-stdout-full/$n"
