@@ -252,8 +252,9 @@ int plenum_output_kind_of(plenum_output_kind *out, const char *path)
 }
 
 /* Temporary files of atomic writes in progress, so that a signal handler can
- * remove them.  A fixed table keeps the handler async-signal-safe. */
-#define ATOMIC_SLOTS 16
+ * remove them.  A fixed table keeps the handler async-signal-safe; it holds
+ * more than the 32 files that `plenum report --data` has open at once. */
+#define ATOMIC_SLOTS 64
 static char *volatile atomic_tmp[ATOMIC_SLOTS];
 static pthread_mutex_t atomic_lock = PTHREAD_MUTEX_INITIALIZER;
 
