@@ -361,23 +361,7 @@ int plenum_model_new(plenum_model **out, const plenum_design *d, const plenum_mo
 	m->rc = p->cone_radius;
 	m->rc2 = p->cone_radius * p->cone_radius;
 	m->sup2 = m->rc2;
-	if (o.kind == PLENUM_MODEL_DRIVEN) {
-		/* A round jet's momentum flux across it is close to a Gaussian of
-		 * standard deviation 0.6 b, b its velocity half-width; its share on
-		 * either side of an edge is then within 2.3 % of a smoothstep over
-		 * two standard deviations either side (docs/driven.md). */
-		double a = p->cone_half_angle;
-		double b_apex = PLENUM_JET_SPREAD * PLENUM_CONE_GAP;
-		double b_rim = PLENUM_JET_SPREAD * (PLENUM_CONE_GAP + m->rc / tan(a));
-		double w_apex = 2.0 * 0.6 * b_apex, w_rim = 2.0 * 0.6 * b_rim;
-		m->apex_inv = 1.0 / w_apex;
-		m->rim0 = m->rc - w_rim;
-		m->rim_inv = 1.0 / (2.0 * w_rim);
-		m->sup2 = (m->rc + w_rim) * (m->rc + w_rim);
-		m->half_angle = a;
-		m->inv_len = 1.0 / p->length;
-		m->inv_sin2a = 1.0 / sin(2.0 * a);
-	}
+
 	m->n = d->nholes;
 	size_t n = m->n + 1; /* and a sentinel that never acts, for padded lanes */
 	keys = malloc(n * sizeof *keys);
@@ -451,6 +435,37 @@ int plenum_model_new(plenum_model **out, const plenum_design *d, const plenum_mo
 	m->ha[m->n] = m->hf[m->n] = m->hd[m->n] = 0.0;
 	m->id[m->n] = 0;
 	m->key[m->n] = 0;
+	if (o.kind == PLENUM_MODEL_DRIVEN) {
+		/* A round jet leaves with about the hole's radius as its velocity
+		 * half-width b and spreads by PLENUM_JET_SPREAD per unit of height;
+		 * its momentum flux across it is close to a Gaussian of standard
+		 * deviation 0.6 b, whose share on either side of an edge a smoothstep
+		 * over two standard deviations either side follows within 2.3 %
+		 * (docs/driven.md). */
+		double a = p->cone_half_angle;
+		m->apex_inv = malloc(n * sizeof *m->apex_inv);
+		m->rim0 = malloc(n * sizeof *m->rim0);
+		m->rim_inv = malloc(n * sizeof *m->rim_inv);
+		if (!m->apex_inv || !m->rim0 || !m->rim_inv) {
+			rc = plenum_error(PLENUM_ENOMEM, "out of memory");
+			goto done;
+		}
+		double widest = 0.0;
+		for (size_t j = 0; j <= m->n; j++) {
+			double r0 = 0.5 * m->hd[j];
+			double b_apex = r0 + PLENUM_JET_SPREAD * PLENUM_CONE_GAP;
+			double b_rim = r0 + PLENUM_JET_SPREAD * (PLENUM_CONE_GAP + m->rc / tan(a));
+			double w_apex = 1.2 * b_apex, w_rim = 1.2 * b_rim;
+			m->apex_inv[j] = 1.0 / w_apex;
+			m->rim0[j] = m->rc - w_rim;
+			m->rim_inv[j] = 1.0 / (2.0 * w_rim);
+			widest = fmax(widest, w_rim);
+		}
+		m->sup2 = (m->rc + widest) * (m->rc + widest);
+		m->half_angle = a;
+		m->inv_len = 1.0 / p->length;
+		m->inv_sin2a = 1.0 / sin(2.0 * a);
+	}
 	m->rec = aligned_alloc(32, ((n * sizeof *m->rec + 31) / 32) * 32);
 	if (!m->rec) {
 		rc = plenum_error(PLENUM_ENOMEM, "out of memory");
@@ -489,6 +504,9 @@ void plenum_model_free(plenum_model *m)
 	free(m->cstart);
 	free(m->clist);
 	free(m->crec);
+	free(m->apex_inv);
+	free(m->rim0);
+	free(m->rim_inv);
 	free(m);
 }
 
@@ -522,24 +540,24 @@ void plenum_model_accel(const plenum_model *m, double x, double y, double vx, do
  * support's edge (Simpson's rule on 64 intervals): the hill whose slope it
  * is.  The lean makes the field not conservative, so the driven model's
  * energy is this potential's, and it changes as the jets work. */
-static double driven_profile(const plenum_model *m, double rho)
+static double driven_profile(const plenum_model *m, size_t j, double rho)
 {
-	double t = rho * m->apex_inv, s = t < 1.0 ? t * (2.0 - t) : 1.0;
-	double u = (rho - m->rim0) * m->rim_inv;
+	double t = rho * m->apex_inv[j], s = t < 1.0 ? t * (2.0 - t) : 1.0;
+	double u = (rho - m->rim0[j]) * m->rim_inv[j];
 	if (u > 0.0)
 		s *= u >= 1.0 ? 0.0 : 1.0 - u * u * (3.0 - 2.0 * u);
 	return s;
 }
 
-static double driven_hill(const plenum_model *m, double rho)
+static double driven_hill(const plenum_model *m, size_t j, double rho)
 {
 	double edge = sqrt(m->sup2);
 	if (!(rho < edge))
 		return 0.0;
 	enum { N = 64 };
-	double h = (edge - rho) / N, sum = driven_profile(m, rho) + driven_profile(m, edge);
+	double h = (edge - rho) / N, sum = driven_profile(m, j, rho) + driven_profile(m, j, edge);
 	for (int i = 1; i < N; i++)
-		sum += (i % 2 ? 4.0 : 2.0) * driven_profile(m, rho + i * h);
+		sum += (i % 2 ? 4.0 : 2.0) * driven_profile(m, j, rho + i * h);
 	return sum * h / 3.0;
 }
 
@@ -553,7 +571,7 @@ double plenum_model_potential(const plenum_model *m, double x, double y)
 		double dx = x - m->hx[j], dy = y - m->hy[j];
 		double d2 = dx * dx + dy * dy;
 		if (m->kind == PLENUM_MODEL_DRIVEN) {
-			v += m->ha[j] * m->mass * driven_hill(m, sqrt(d2));
+			v += m->ha[j] * m->mass * driven_hill(m, j, sqrt(d2));
 		} else if (d2 < m->rc2) {
 			/* V_i = +-F_i (r_cone - rho): a cone-shaped hill (or well). */
 			double fs = m->ha[j] * m->mass;

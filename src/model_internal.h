@@ -23,11 +23,13 @@ struct plenum_model {
 	double gamma;    /* 1/s, damping rate omega / Q, 0 for none */
 	double mass;     /* kg, the effective mass at the tip */
 	double rc, rc2;  /* m, m^2: cone radius and its square */
-	/* The driven model's jet: its support (rc plus the rim's half-width)
-	 * squared, the inverse widths of its apex and rim, where the rim's fade
-	 * starts, and the cone's half-angle, 1 / L and 1 / sin(2 a) for the
-	 * tilt.  For the other models sup2 is rc2. */
-	double sup2, apex_inv, rim0, rim_inv, half_angle, inv_len, inv_sin2a;
+	/* The driven model's jets: the widest one's support (rc plus its rim's
+	 * half-width) squared, and the cone's half-angle, 1 / L and
+	 * 1 / sin(2 a) for the lean; per hole, the inverse width of the fade at
+	 * the apex, where the rim's fade starts and its inverse width.  For the
+	 * other models sup2 is rc2 and the arrays are NULL. */
+	double sup2, half_angle, inv_len, inv_sin2a;
+	double *apex_inv, *rim0, *rim_inv;
 	double pressure; /* Pa absolute, the plenum pressure the jets see */
 	double wells;    /* J, sum of F_i r_cone (bounds the paper model's wells) */
 	size_t n;
@@ -116,9 +118,9 @@ static inline int plenum_model_jet_driven_(const plenum_model *m, size_t j, doub
 	double rho = sqrt(d2);
 	/* Near the apex the jet meets both sides of the cone: the net push
 	 * grows from 0 as the share on the far side shrinks. */
-	double t = rho * m->apex_inv, s = t < 1.0 ? t * (2.0 - t) : 1.0;
+	double t = rho * m->apex_inv[j], s = t < 1.0 ? t * (2.0 - t) : 1.0;
 	/* Across the rim the cone catches less and less of the jet. */
-	double u = (rho - m->rim0) * m->rim_inv;
+	double u = (rho - m->rim0[j]) * m->rim_inv[j];
 	if (u > 0.0)
 		s *= u >= 1.0 ? 0.0 : 1.0 - u * u * (3.0 - 2.0 * u);
 	/* The cone leans with the rod: the side facing the hole, toward -d,
