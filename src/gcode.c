@@ -20,6 +20,66 @@ static const char *const dialect_names[] = {"linuxcnc", "grbl", "generic"};
 static const char *const units_names[] = {"mm", "in"};
 static const char *const origin_names[] = {"center", "corner", "point"};
 static const char *const material_names[] = {"auto", "polycarbonate", "acrylic"};
+static const char *const tool_length_names[] = {"touch-off", "same"};
+static const char *const park_names[] = {"g53", "g30", "work"};
+static const char *const coolant_names[] = {"auto", "none", "mist", "flood"};
+
+/* The index of s in names[0..n), or -1. */
+static int name_index(const char *const *names, int n, const char *s)
+{
+	for (int i = 0; i < n; i++)
+		if (s && !strcasecmp(s, names[i]))
+			return i;
+	return -1;
+}
+
+const char *plenum_gcode_tool_length_to_string(plenum_gcode_tool_length t)
+{
+	return (unsigned)t < 2 ? tool_length_names[t] : "unknown";
+}
+
+int plenum_gcode_tool_length_from_string(plenum_gcode_tool_length *out, const char *s)
+{
+	int i = name_index(tool_length_names, 2, s);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown tool length handling '%s'; use touch-off or same",
+		                    s ? s : "");
+	*out = (plenum_gcode_tool_length)i;
+	return 0;
+}
+
+const char *plenum_gcode_park_to_string(plenum_gcode_park p)
+{
+	return (unsigned)p < 3 ? park_names[p] : "unknown";
+}
+
+int plenum_gcode_park_from_string(plenum_gcode_park *out, const char *s)
+{
+	int i = name_index(park_names, 3, s);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown park '%s'; use g53, g30 or work", s ? s : "");
+	*out = (plenum_gcode_park)i;
+	return 0;
+}
+
+const char *plenum_gcode_coolant_to_string(plenum_gcode_coolant c)
+{
+	return (unsigned)c < 4 ? coolant_names[c] : "unknown";
+}
+
+int plenum_gcode_coolant_from_string(plenum_gcode_coolant *out, const char *s)
+{
+	int i = name_index(coolant_names, 4, s);
+	if (i < 0 && s && !strcasecmp(s, "m7"))
+		i = PLENUM_GCODE_COOLANT_MIST;
+	if (i < 0 && s && !strcasecmp(s, "m8"))
+		i = PLENUM_GCODE_COOLANT_FLOOD;
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown coolant '%s'; use none, mist (M7) or flood (M8)",
+		                    s ? s : "");
+	*out = (plenum_gcode_coolant)i;
+	return 0;
+}
 
 const char *plenum_gcode_dialect_to_string(plenum_gcode_dialect d)
 {
@@ -382,7 +442,8 @@ static int check_options(const plenum_gcode_options *o)
 	if (!isfinite(o->point_factor) || o->point_factor < 0 || o->point_factor > 2)
 		return plenum_error(PLENUM_EINPUT, "drill point factor %g is not between 0 and 2",
 		                    o->point_factor);
-	if (!isfinite(o->peck) || o->peck < 0 || (o->peck > 0 && o->peck < PLENUM_GCODE_PECK_MIN))
+	if (!isfinite(o->peck) || (o->peck < 0 && o->peck != PLENUM_GCODE_AUTO) ||
+	    (o->peck > 0 && o->peck < PLENUM_GCODE_PECK_MIN))
 		return plenum_error(PLENUM_EINPUT, "peck %s is below the smallest, 0.1mm",
 		                    mm(b1, sizeof b1, o->peck));
 	if (!isfinite(o->rpm) || o->rpm < 0 ||
@@ -395,6 +456,27 @@ static int check_options(const plenum_gcode_options *o)
 		                    o->feed * 60e3);
 	if (!isfinite(o->spinup) || o->spinup < 0 || o->spinup > 60)
 		return plenum_error(PLENUM_EINPUT, "spin-up dwell %g s is not between 0 and 60 s", o->spinup);
+	if ((unsigned)o->tool_length > PLENUM_GCODE_SAME_STICKOUT ||
+	    (unsigned)o->park > PLENUM_GCODE_PARK_WORK ||
+	    (unsigned)o->coolant > PLENUM_GCODE_COOLANT_FLOOD)
+		return plenum_error(PLENUM_EINPUT, "G-code options hold an unknown tool length, park or coolant");
+	if (!isfinite(o->park_z) || fabs(o->park_z) > PLENUM_GCODE_PARK_MAX ||
+	    (o->park_xy && (!isfinite(o->park_x) || !isfinite(o->park_y) ||
+	                    fabs(o->park_x) > PLENUM_GCODE_PARK_MAX ||
+	                    fabs(o->park_y) > PLENUM_GCODE_PARK_MAX)))
+		return plenum_error(PLENUM_EINPUT, "the park position is absurd (more than 5m from machine zero)");
+	if (!isfinite(o->exit_feed) || o->exit_feed <= 0 || o->exit_feed > 1)
+		return plenum_error(PLENUM_EINPUT, "the breakthrough feed %g is not a fraction of the feed in (0, 1]",
+		                    o->exit_feed);
+	if (!isfinite(o->exit_lead) || o->exit_lead < 0 || o->exit_lead > 0.01)
+		return plenum_error(PLENUM_EINPUT, "the breakthrough lead %s is not between 0 and 10mm",
+		                    mm(b1, sizeof b1, o->exit_lead));
+	if (!isfinite(o->spot) || o->spot < 0 || o->spot > 0.005)
+		return plenum_error(PLENUM_EINPUT, "spot depth %s is not between 0 and 5mm",
+		                    mm(b1, sizeof b1, o->spot));
+	if (!isfinite(o->rapid_rate) || o->rapid_rate < PLENUM_GCODE_FEED_MIN || o->rapid_rate > 100.0 / 60.0)
+		return plenum_error(PLENUM_EINPUT, "rapid rate %.4g mm/min is outside 1-100000 mm/min",
+		                    o->rapid_rate * 60e3);
 	if (o->origin == PLENUM_GCODE_ORIGIN_POINT &&
 	    (!isfinite(o->origin_x) || !isfinite(o->origin_y) ||
 	     fabs(o->origin_x) > 10 || fabs(o->origin_y) > 10))
@@ -568,6 +650,85 @@ int plenum_gcode_drill_order(size_t *order, const plenum_design *d, double start
 	return rc;
 }
 
+/* The material's shop practice where an option says AUTO: Highline Plastics
+ * asks polycarbonate to be peck drilled and cooled with compressed air at
+ * the drill; the pecks are one drill diameter (plenum's choice: the source
+ * gives no depth).  Acrylic's source asks for neither at these depths. */
+static double auto_peck(const plenum_gcode_plan *p, double diameter)
+{
+	return p->material == PLENUM_GCODE_MATERIAL_POLYCARBONATE ? diameter : 0.0;
+}
+
+static plenum_gcode_coolant auto_coolant(const plenum_gcode_plan *p)
+{
+	return p->material == PLENUM_GCODE_MATERIAL_POLYCARBONATE ? PLENUM_GCODE_COOLANT_FLOOD
+	                                                          : PLENUM_GCODE_COOLANT_NONE;
+}
+
+/* Speed and feed of one tool from the options or the cutting data. */
+static int tool_speeds(plenum_gcode_tool *tool, const plenum_gcode_options *o,
+                       const plenum_cutting_data *cut)
+{
+	const char *name = tool->drill ? "drill" : "the spot drill";
+	char num_txt[16] = "";
+	if (tool->drill)
+		snprintf(num_txt, sizeof num_txt, " #%d", tool->drill);
+	tool->rpm = o->rpm > 0 ? o->rpm : cut->surface_speed * 60.0 / (M_PI * tool->diameter);
+	tool->rpm = floor(tool->rpm + 0.5);
+	if (tool->rpm < PLENUM_GCODE_RPM_MIN || tool->rpm > PLENUM_GCODE_RPM_MAX)
+		return plenum_error(PLENUM_EINPUT,
+		                    "spindle speed %.0f rev/min for %s%s is outside the sane range "
+		                    "%.0f-%.0f; give a spindle speed", tool->rpm, name, num_txt,
+		                    PLENUM_GCODE_RPM_MIN, PLENUM_GCODE_RPM_MAX);
+	tool->feed = o->feed > 0 ? o->feed : tool->rpm / 60.0 * cut->flutes * cut->chip_load;
+	if (tool->feed < PLENUM_GCODE_FEED_MIN || tool->feed > PLENUM_GCODE_FEED_MAX)
+		return plenum_error(PLENUM_EINPUT,
+		                    "feed %.4g mm/min for %s%s is outside the sane range 1-5000 mm/min; "
+		                    "give a feed", tool->feed * 60e3, name, num_txt);
+	tool->exit_feed = tool->feed * o->exit_feed;
+	if (tool->exit_feed < PLENUM_GCODE_FEED_MIN)
+		return plenum_error(PLENUM_EINPUT,
+		                    "breakthrough feed %.4g mm/min for %s%s is below 1 mm/min",
+		                    tool->exit_feed * 60e3, name, num_txt);
+	return 0;
+}
+
+/* The warning for a spindle speed far from the material's surface speed:
+ * too fast melts polycarbonate and acrylic and gums the drill. */
+static void speed_warning(const plenum_gcode_plan *p, const plenum_gcode_options *o)
+{
+	if (!o->warn || p->surface_speed <= 0 || o->rpm <= 0)
+		return;
+	if (p->speed_ratio_max <= PLENUM_GCODE_SPEED_WARN &&
+	    p->speed_ratio_min >= 1.0 / PLENUM_GCODE_SPEED_WARN)
+		return;
+	const plenum_gcode_tool *lo = NULL, *hi = NULL;
+	for (size_t t = 0; t < p->ntools; t++)
+		if (p->tools[t].drill) {
+			if (!lo)
+				lo = &p->tools[t];
+			hi = &p->tools[t];
+		}
+	if (!lo)
+		return;
+	char msg[512];
+	double v = p->surface_speed * 60.0;
+	locale_t old = plenum_c_locale_push();
+	snprintf(msg, sizeof msg,
+	         "at %.0f rev/min drills #%d-#%d (%.2f-%.2f mm) cut at %.1f-%.1f m/min at the rim, "
+	         "%.1f-%.1f times the %.2f m/min of %s; %s: a spindle speed of %.0f-%.0f rev/min "
+	         "keeps to it",
+	         o->rpm, lo->drill, hi->drill, lo->diameter * 1e3, hi->diameter * 1e3,
+	         M_PI * lo->diameter * o->rpm, M_PI * hi->diameter * o->rpm, p->speed_ratio_min,
+	         p->speed_ratio_max, v, plenum_gcode_material_to_string(p->material),
+	         p->speed_ratio_max > PLENUM_GCODE_SPEED_WARN
+	                 ? "the heat melts the plastic round the hole and gums the drill"
+	                 : "the drill rubs instead of cutting",
+	         v / (M_PI * lo->diameter), v / (M_PI * hi->diameter));
+	plenum_c_locale_pop(old);
+	o->warn(msg, o->payload);
+}
+
 int plenum_gcode_plan_make(plenum_gcode_plan *out, const plenum_design *d,
                            const plenum_gcode_options *opts)
 {
@@ -596,28 +757,50 @@ int plenum_gcode_plan_make(plenum_gcode_plan *out, const plenum_design *d,
 		p.origin_y = o.origin_y;
 		break;
 	}
+	char b1[48], b2[48];
+	if (o.spot > 0 && o.spot >= p.thickness) {
+		rc = plenum_error(PLENUM_EINPUT, "spot depth %s is not less than the stock thickness %s",
+		                  mm(b1, sizeof b1, o.spot), mm(b2, sizeof b2, p.thickness));
+		goto done;
+	}
 
-	/* the tools: one per drill number, smallest diameter first */
+	/* the tools: the spot drill, then one per drill number, smallest first */
 	if ((rc = tool_keys(&keys, &nk, d)) < 0)
 		goto done;
-	p.tools = calloc(nk ? nk : 1, sizeof *p.tools);
+	size_t spot = o.spot > 0 ? 1 : 0;
+	p.tools = calloc(nk + spot, sizeof *p.tools);
 	p.order = malloc((d->nholes ? d->nholes : 1) * sizeof *p.order);
 	if (!p.tools || !p.order) {
 		rc = plenum_error(PLENUM_ENOMEM, "out of memory planning %zu holes", d->nholes);
 		goto done;
 	}
-	p.ntools = nk;
+	p.ntools = p.nparts = nk + spot;
 	p.nholes = d->nholes;
 
 	plenum_cutting_data cut = {0, 0, 2};
-	if (p.material != PLENUM_GCODE_MATERIAL_AUTO &&
-	    (rc = plenum_gcode_cutting_data(&cut, p.material)) < 0)
-		goto done;
+	if (p.material != PLENUM_GCODE_MATERIAL_AUTO) {
+		if ((rc = plenum_gcode_cutting_data(&cut, p.material)) < 0)
+			goto done;
+		p.surface_speed = cut.surface_speed;
+	}
+	p.coolant = o.coolant == PLENUM_GCODE_COOLANT_AUTO ? auto_coolant(&p) : o.coolant;
 
+	if (spot) {
+		plenum_gcode_tool *tool = &p.tools[0];
+		tool->drill = 0;
+		tool->number = PLENUM_GCODE_SPOT_TOOL;
+		tool->diameter = PLENUM_GCODE_SPOT_DIAMETER;
+		tool->first = 0;
+		tool->count = d->nholes;
+		tool->depth = o.spot;
+		if ((rc = tool_speeds(tool, &o, &cut)) < 0)
+			goto done;
+	}
+	p.speed_ratio_min = INFINITY;
+	p.speed_ratio_max = 0;
 	for (size_t t = 0; t < nk; t++) {
-		plenum_gcode_tool *tool = &p.tools[t];
-		char b1[48], b2[48];
-		tool->drill = keys[t].drill;
+		plenum_gcode_tool *tool = &p.tools[spot + t];
+		tool->drill = tool->number = keys[t].drill;
 		tool->diameter = keys[t].diameter;
 		tool->depth = o.depth > 0 ? o.depth
 		                          : p.thickness + o.point_factor * tool->diameter + o.breakthrough;
@@ -630,29 +813,33 @@ int plenum_gcode_plan_make(plenum_gcode_plan *out, const plenum_design *d,
 		}
 		if (tool->depth < p.thickness)
 			p.blind = 1;
-		tool->rpm = o.rpm > 0 ? o.rpm : cut.surface_speed * 60.0 / (M_PI * tool->diameter);
-		tool->rpm = floor(tool->rpm + 0.5);
-		if (tool->rpm < PLENUM_GCODE_RPM_MIN || tool->rpm > PLENUM_GCODE_RPM_MAX) {
-			rc = plenum_error(PLENUM_EINPUT,
-			                  "spindle speed %.0f rev/min for drill #%d is outside the sane range "
-			                  "%.0f-%.0f; give a spindle speed", tool->rpm, tool->drill,
-			                  PLENUM_GCODE_RPM_MIN, PLENUM_GCODE_RPM_MAX);
+		tool->peck = o.peck == PLENUM_GCODE_AUTO ? auto_peck(&p, tool->diameter) : o.peck;
+		if ((rc = tool_speeds(tool, &o, &cut)) < 0)
 			goto done;
-		}
-		tool->feed = o.feed > 0 ? o.feed : tool->rpm / 60.0 * cut.flutes * cut.chip_load;
-		if (tool->feed < PLENUM_GCODE_FEED_MIN || tool->feed > PLENUM_GCODE_FEED_MAX) {
-			rc = plenum_error(PLENUM_EINPUT,
-			                  "feed %.4g mm/min for drill #%d is outside the sane range 1-5000 mm/min; "
-			                  "give a feed", tool->feed * 60e3, tool->drill);
-			goto done;
+		if (p.surface_speed > 0) {
+			double ratio = M_PI * tool->diameter * tool->rpm / 60.0 / p.surface_speed;
+			p.speed_ratio_min = fmin(p.speed_ratio_min, ratio);
+			p.speed_ratio_max = fmax(p.speed_ratio_max, ratio);
 		}
 	}
+	if (p.surface_speed <= 0)
+		p.speed_ratio_min = p.speed_ratio_max = 0;
+	/* The order starts from the sheet centre whatever the origin: the origin
+	 * is a translation, so the template's numbers hold for every program. */
 	tour_lengths L;
-	if ((rc = order_tools(p.order, p.tools, &L, d, keys, nk, p.origin_x, p.origin_y)) < 0)
+	if ((rc = order_tools(p.order, p.tools + spot, &L, d, keys, nk, 0.0, 0.0)) < 0)
 		goto done;
 	p.nn_length = L.nn;
 	p.path_length = L.len;
 	p.design_length = L.design;
+	for (size_t i = 0; i < d->nholes; i++) {
+		double x = d->holes[i].x - p.origin_x, y = d->holes[i].y - p.origin_y;
+		p.min_x = i ? fmin(p.min_x, x) : x;
+		p.max_x = i ? fmax(p.max_x, x) : x;
+		p.min_y = i ? fmin(p.min_y, y) : y;
+		p.max_y = i ? fmax(p.max_y, y) : y;
+	}
+	speed_warning(&p, &o);
 	*out = p;
 	p.tools = NULL;
 	p.order = NULL;
@@ -664,14 +851,30 @@ done:
 	return rc;
 }
 
+int plenum_gcode_one_program(const plenum_gcode_plan *plan, const plenum_gcode_options *opts)
+{
+	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
+	if (opts)
+		o = *opts;
+	if (plan->ntools <= 1 || o.tool_length == PLENUM_GCODE_SAME_STICKOUT)
+		return 1;
+	return (o.dialect == PLENUM_GCODE_GRBL && o.keep_m6) ||
+	       (o.dialect == PLENUM_GCODE_GENERIC && !o.no_m6);
+}
+
 /* ---- writing ---- */
 
 typedef struct {
 	plenum_buf *b;
 	const plenum_gcode_options *o;
+	const plenum_gcode_plan *p;
 	double scale;  /* program units per metre */
 	int decimals;  /* coordinates */
 	int feed_decimals;
+	int silent;    /* 1: moves are only timed, not written (a canned cycle's) */
+	double x, y, z; /* m, program frame, where the machine is */
+	int xy_known, z_known; /* 0 after a move in machine coordinates */
+	double t_feed, t_rapid, t_dwell; /* s */
 	int rc;
 } writer;
 
@@ -699,10 +902,15 @@ static const char *len_txt(writer *w, char *buf, size_t n, double m)
 	return num(buf, n, m * w->scale, w->decimals);
 }
 
+static const char *feed_txt(writer *w, char *buf, size_t n, double mps)
+{
+	return num(buf, n, mps * 60 * w->scale, w->feed_decimals);
+}
+
 static void emit(writer *w, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 static void emit(writer *w, const char *fmt, ...)
 {
-	if (w->rc < 0)
+	if (w->rc < 0 || w->silent)
 		return;
 	char line[512];
 	va_list ap;
@@ -719,42 +927,350 @@ static void emit(writer *w, const char *fmt, ...)
 		w->rc = plenum_buf_append(w->b, "\n", 1);
 }
 
-/* A comment in the dialect's syntax.  Text from the design is sanitised so
- * that it cannot close the comment or start a control word. */
-static void comment(writer *w, const char *text)
+/* Text from the design or a message, made safe inside a comment: it cannot
+ * close the comment or start a control word. */
+static void clean_text(char *clean, size_t size, const char *text)
 {
-	char clean[256];
 	size_t n = 0;
-	for (const char *s = text; *s && n + 1 < sizeof clean; s++) {
+	for (const char *s = text; *s && n + 1 < size; s++) {
 		unsigned char c = (unsigned char)*s;
 		clean[n++] = (c < 0x20 || c > 0x7e || c == '(' || c == ')' || c == ';' || c == '%') ? '_' : (char)c;
 	}
 	clean[n] = '\0';
+}
+
+/* A comment in the dialect's syntax. */
+static void comment(writer *w, const char *text)
+{
+	char clean[256];
+	clean_text(clean, sizeof clean, text);
 	if (w->o->dialect == PLENUM_GCODE_GRBL)
 		emit(w, "; %s", clean);
 	else
 		emit(w, "(%s)", clean);
 }
 
-static void commentf(writer *w, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-static void commentf(writer *w, const char *fmt, ...)
+static void vcommentf(writer *w, int msg, const char *fmt, va_list ap)
 {
-	char text[256];
-	va_list ap;
-	va_start(ap, fmt);
+	char text[256], clean[256];
 	locale_t old = plenum_c_locale_push();
 	vsnprintf(text, sizeof text, fmt, ap);
 	plenum_c_locale_pop(old);
-	va_end(ap);
-	comment(w, text);
+	if (msg && w->o->dialect == PLENUM_GCODE_LINUXCNC) {
+		clean_text(clean, sizeof clean, text);
+		emit(w, "(MSG, %s)", clean);
+	} else {
+		comment(w, text);
+	}
 }
 
-static void header(writer *w, const plenum_design *d, const plenum_gcode_plan *p)
+static void commentf(writer *w, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void commentf(writer *w, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vcommentf(w, 0, fmt, ap);
+	va_end(ap);
+}
+
+/* An operator prompt: (MSG, ...) on LinuxCNC, which shows it, else a comment. */
+static void messagef(writer *w, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void messagef(writer *w, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vcommentf(w, 1, fmt, ap);
+	va_end(ap);
+}
+
+/* ---- moves, timed as they are written ---- */
+
+static void rapid_xy(writer *w, double x, double y)
+{
+	char bx[48], by[48];
+	emit(w, "G0 X%s Y%s", len_txt(w, bx, sizeof bx, x), len_txt(w, by, sizeof by, y));
+	if (w->xy_known)
+		w->t_rapid += hypot(x - w->x, y - w->y) / w->o->rapid_rate;
+	w->x = x;
+	w->y = y;
+	w->xy_known = 1;
+}
+
+static void rapid_z(writer *w, double z)
+{
+	char bz[48];
+	emit(w, "G0 Z%s", len_txt(w, bz, sizeof bz, z));
+	if (w->z_known)
+		w->t_rapid += fabs(z - w->z) / w->o->rapid_rate;
+	w->z = z;
+	w->z_known = 1;
+}
+
+static void feed_z(writer *w, double z, double feed)
+{
+	char bz[48], bf[48];
+	emit(w, "G1 Z%s F%s", len_txt(w, bz, sizeof bz, z), feed_txt(w, bf, sizeof bf, feed));
+	w->t_feed += fabs(z - w->z) / feed;
+	w->z = z;
+}
+
+static void dwell(writer *w, double s)
+{
+	char b[48];
+	emit(w, "G4 P%s", num(b, sizeof b, s, 3));
+	w->t_dwell += s;
+}
+
+/* Up to the park height and, when with_xy, over to the park position
+ * (tool changes and the end; a program's start rises only). */
+static void park(writer *w, int with_xy)
 {
 	const plenum_gcode_options *o = w->o;
+	char a[48], b[48];
+	switch (o->park) {
+	case PLENUM_GCODE_PARK_G53:
+		emit(w, "G53 G0 Z%s", len_txt(w, a, sizeof a, o->park_z));
+		w->z_known = 0;
+		if (with_xy && o->park_xy) {
+			emit(w, "G53 G0 X%s Y%s", len_txt(w, a, sizeof a, o->park_x),
+			     len_txt(w, b, sizeof b, o->park_y));
+			w->xy_known = 0;
+		}
+		break;
+	case PLENUM_GCODE_PARK_G30:
+		/* G30 with an incremental Z0: the intermediate point is here, and only
+		 * Z goes to the stored height; then every axis to the G30 position */
+		emit(w, "G91 G30 Z0");
+		emit(w, "G90");
+		w->z_known = 0;
+		if (with_xy) {
+			emit(w, "G30");
+			w->xy_known = 0;
+		}
+		break;
+	case PLENUM_GCODE_PARK_WORK:
+		rapid_z(w, o->change_z);
+		break;
+	}
+}
+
+static const char *coolant_word(const plenum_gcode_plan *p)
+{
+	return p->coolant == PLENUM_GCODE_COOLANT_MIST ? "M7"
+	       : p->coolant == PLENUM_GCODE_COOLANT_FLOOD ? "M8" : NULL;
+}
+
+static void stop_spindle(writer *w)
+{
+	emit(w, coolant_word(w->p) ? "M5 M9" : "M5");
+}
+
+static void start_spindle(writer *w, const plenum_gcode_tool *t)
+{
+	emit(w, "S%.0f M3", t->rpm);
+	if (w->o->spinup > 0 && w->o->dialect != PLENUM_GCODE_GENERIC)
+		dwell(w, w->o->spinup);
+	if (coolant_word(w->p))
+		emit(w, "%s", coolant_word(w->p));
+}
+
+static const char *tool_name(char *buf, size_t n, const plenum_gcode_tool *t)
+{
+	char a[48];
+	if (t->drill)
+		snprintf(buf, n, "drill #%d, %s mm", t->drill, num(a, sizeof a, t->diameter * 1e3, 4));
+	else
+		snprintf(buf, n, "the 1/8 in 90 deg spot drill");
+	return buf;
+}
+
+/* Loading tool t.  first: the first tool of its program, loaded (and
+ * touched off) before the program runs; split: one program per tool. */
+static void load_tool(writer *w, const plenum_gcode_tool *t, int split, int first)
+{
+	const plenum_gcode_options *o = w->o;
+	char name[96];
+	int touch = o->tool_length == PLENUM_GCODE_TOUCH_OFF;
+	int m6 = o->dialect == PLENUM_GCODE_GRBL ? o->keep_m6 : !o->no_m6;
+	tool_name(name, sizeof name, t);
+	if (first && (touch || !split || t == w->p->tools))
+		messagef(w, "%s: tool %d, %s. Before it runs: load it and set Z0 on the stock top with it",
+		         split ? "this program" : "first", t->number, name);
+	else if (first)
+		messagef(w, "this program: tool %d, %s. Before it runs: load it at the same stick-out as "
+		         "the first drill, Z0 stays", t->number, name);
+	else if (touch)
+		messagef(w, "tool change: load tool %d, %s, and set Z0 on the stock top with it", t->number,
+		         name);
+	else
+		messagef(w, "tool change: load tool %d, %s, at the same stick-out as the first drill, "
+		         "Z0 stays", t->number, name);
+	if (m6) {
+		emit(w, "T%d M6", t->number);
+		if (o->dialect == PLENUM_GCODE_LINUXCNC)
+			emit(w, "G43 H%d", t->number);
+	} else {
+		emit(w, "T%d", t->number);
+	}
+	if (first) {
+		/* Cycle start confirms that the drill is in and Z0 is set; LinuxCNC
+		 * allows no touch-off during a pause, so the operator stops and
+		 * touches off if not */
+		if (o->dialect == PLENUM_GCODE_LINUXCNC) {
+			if (touch || t == w->p->tools)
+				messagef(w, "tool %d in the spindle and Z0 set on the stock top with it? Cycle "
+				         "start drills, if not, stop, touch off and run the program again", t->number);
+			else
+				messagef(w, "tool %d in the spindle at the same stick-out as the first drill? Cycle "
+				         "start drills, if not, stop and run the program again", t->number);
+			emit(w, "M0");
+		}
+	} else if (!m6) {
+		if (o->dialect == PLENUM_GCODE_GRBL)
+			emit(w, "M0 ; load drill tool %d, %s, at the same stick-out as the first drill, then resume",
+			     t->number, name);
+		else
+			emit(w, "M0 (load drill tool %d, %s, at the same stick-out as the first drill, then resume)",
+			     t->number, name);
+	}
+}
+
+/* One hole: the same cut in every dialect (LinuxCNC's G81/G83 with G98,
+ * expanded into moves elsewhere): rapid over the hole and down to the R
+ * plane, feed in pecks measured from R down to `fast`, and, when the drill
+ * breaks through the far face below that, back to R, down again and on at
+ * the slower breakthrough feed; then up to the safe height. */
+static void hole_moves(writer *w, const plenum_gcode_tool *t, double x, double y, int first)
+{
+	const plenum_gcode_options *o = w->o;
+	double bottom = -t->depth, fast = bottom;
+	int exit_zone = t->drill && t->exit_feed < t->feed && t->depth > w->p->thickness &&
+	                w->p->thickness > o->exit_lead;
+	if (exit_zone)
+		fast = -(w->p->thickness - o->exit_lead);
+	rapid_xy(w, x, y);
+	if (first || !w->z_known)
+		rapid_z(w, o->safe_z);
+	rapid_z(w, o->retract_z);
+	if (t->peck > 0) {
+		for (double cur = o->retract_z - t->peck; cur > fast; cur -= t->peck) {
+			feed_z(w, cur, t->feed);
+			rapid_z(w, o->retract_z);
+			rapid_z(w, cur + PLENUM_GCODE_PECK_CLEARANCE);
+		}
+	}
+	feed_z(w, fast, t->feed);
+	if (exit_zone) {
+		rapid_z(w, o->retract_z);
+		rapid_z(w, fast + PLENUM_GCODE_PECK_CLEARANCE);
+		feed_z(w, bottom, t->exit_feed);
+	}
+	rapid_z(w, o->safe_z);
+}
+
+/* The holes of tool t, each with its template number. */
+static void drill_tool(writer *w, const plenum_design *d, const plenum_gcode_tool *t)
+{
+	const plenum_gcode_options *o = w->o;
+	const plenum_gcode_plan *p = w->p;
+	int lcnc = o->dialect == PLENUM_GCODE_LINUXCNC;
+	double exit_fast = -(p->thickness - o->exit_lead);
+	int exit_zone = t->drill && t->exit_feed < t->feed && t->depth > p->thickness &&
+	                p->thickness > o->exit_lead;
+	char bx[48], by[48], bz[48], br[48], bq[48], bf[48], bs[48];
+	for (size_t k = 0; k < t->count; k++) {
+		size_t idx = p->order[t->first + k];
+		const plenum_hole *h = &d->holes[idx];
+		double x = h->x - p->origin_x, y = h->y - p->origin_y;
+		commentf(w, "hole %zu: drill #%d, design hole %d", t->first + k + 1, h->drill, h->id);
+		if (!lcnc) {
+			hole_moves(w, t, x, y, k == 0);
+			continue;
+		}
+		/* LinuxCNC: the first hole's approach is written as moves, the
+		 * cycle as one line whose moves are only timed */
+		if (k == 0 || !w->z_known) {
+			rapid_xy(w, x, y);
+			rapid_z(w, o->safe_z);
+		}
+		w->silent = 1;
+		hole_moves(w, t, x, y, 0);
+		w->silent = 0;
+		len_txt(w, bx, sizeof bx, x);
+		len_txt(w, by, sizeof by, y);
+		len_txt(w, br, sizeof br, o->retract_z);
+		feed_txt(w, bf, sizeof bf, t->feed);
+		len_txt(w, bz, sizeof bz, exit_zone ? exit_fast : -t->depth);
+		const char *retract = exit_zone ? "G99" : "G98";
+		if (!exit_zone && k > 0) {
+			emit(w, "X%s Y%s", bx, by);
+			continue;
+		}
+		if (t->peck > 0)
+			emit(w, "%s G83 X%s Y%s Z%s R%s Q%s F%s", retract, bx, by, bz, br,
+			     len_txt(w, bq, sizeof bq, t->peck), bf);
+		else
+			emit(w, "%s G81 X%s Y%s Z%s R%s F%s", retract, bx, by, bz, br, bf);
+		if (exit_zone) {
+			emit(w, "G0 Z%s", len_txt(w, bz, sizeof bz, exit_fast + PLENUM_GCODE_PECK_CLEARANCE));
+			emit(w, "G1 Z%s F%s", len_txt(w, bz, sizeof bz, -t->depth),
+			     feed_txt(w, bs, sizeof bs, t->exit_feed));
+			emit(w, "G0 Z%s", len_txt(w, bz, sizeof bz, o->safe_z));
+		}
+	}
+	if (lcnc && !exit_zone)
+		emit(w, "G80");
+}
+
+/* The body of a program for tools [t0, t1): from the first rise to M2. */
+static void body(writer *w, const plenum_design *d, size_t t0, size_t t1, int split)
+{
+	const plenum_gcode_options *o = w->o;
+	int lcnc = o->dialect == PLENUM_GCODE_LINUXCNC;
+	emit(w, "G17 G90 G94 %s", o->units == PLENUM_GCODE_MM ? "G21" : "G20");
+	if (lcnc)
+		emit(w, "G40 G49 G80");
+	/* start safe: spindle off and up before any move sideways */
+	stop_spindle(w);
+	park(w, 0);
+	for (size_t t = t0; t < t1; t++) {
+		const plenum_gcode_tool *tl = &w->p->tools[t];
+		if (t > t0) {
+			stop_spindle(w);
+			park(w, 1);
+		}
+		load_tool(w, tl, split, t == t0);
+		start_spindle(w, tl);
+		drill_tool(w, d, tl);
+	}
+	stop_spindle(w);
+	park(w, 1);
+	emit(w, "M2");
+}
+
+static void duration(char *buf, size_t n, double s)
+{
+	long r = lround(s);
+	if (r >= 60)
+		snprintf(buf, n, "%ld min %ld s", r / 60, r % 60);
+	else
+		snprintf(buf, n, "%ld s", r);
+}
+
+static void header(writer *w, const plenum_design *d, size_t t0, size_t t1, int split,
+                   const writer *timed)
+{
+	const plenum_gcode_options *o = w->o;
+	const plenum_gcode_plan *p = w->p;
 	const char *u = o->units == PLENUM_GCODE_MM ? "mm" : "in";
-	char a[48], b[48], c[48], e[48];
+	char a[48], b[48], c[48], e[48], name[96];
 	commentf(w, "plenum %s gcode: design %.100s, %zu holes", PLENUM_VERSION, d->name, d->nholes);
+	if (split) {
+		const plenum_gcode_tool *t = &p->tools[t0];
+		commentf(w, "program %zu of %zu: tool %d, %s, template holes %zu to %zu", t0 + 1,
+		         p->nparts, t->number, tool_name(name, sizeof name, t), t->first + 1,
+		         t->first + t->count);
+	}
 	commentf(w, "dialect %s, units %s", plenum_gcode_dialect_to_string(o->dialect), u);
 	if (o->origin == PLENUM_GCODE_ORIGIN_POINT)
 		commentf(w, "origin X0 Y0 at X%s Y%s %s from the sheet centre, Z0 on the stock top",
@@ -767,74 +1283,139 @@ static void header(writer *w, const plenum_design *d, const plenum_gcode_plan *p
 	         len_txt(w, c, sizeof c, p->thickness), u,
 	         p->material == PLENUM_GCODE_MATERIAL_AUTO ? "given speeds"
 	                                                 : plenum_gcode_material_to_string(p->material));
-	commentf(w, "heights %s: safe %s, retract %s, tool change %s%s%s", u,
-	         len_txt(w, a, sizeof a, o->safe_z), len_txt(w, b, sizeof b, o->retract_z),
-	         len_txt(w, c, sizeof c, o->change_z), o->peck > 0 ? ", peck " : "",
-	         o->peck > 0 ? len_txt(w, e, sizeof e, o->peck) : "");
-	for (size_t t = 0; t < p->ntools; t++) {
+	commentf(w, "job extent X %s to %s, Y %s to %s %s: the hole centres", len_txt(w, a, sizeof a, p->min_x),
+	         len_txt(w, b, sizeof b, p->max_x), len_txt(w, c, sizeof c, p->min_y),
+	         len_txt(w, e, sizeof e, p->max_y), u);
+	comment(w, "hole numbers are the template's: the drilling order is the same for every origin");
+	double below = 0;
+	for (size_t t = 0; t < p->ntools; t++)
+		below = fmax(below, p->tools[t].depth - p->thickness);
+	if (below > 0)
+		commentf(w, "backing board: clamp the sheet flat on a sacrificial board, MDF or plywood, "
+		         "the drills go %s %s into it", len_txt(w, a, sizeof a, below), u);
+	if (o->tool_length == PLENUM_GCODE_TOUCH_OFF)
+		comment(w, split || p->ntools == 1
+		               ? "tool lengths: touch-off per drill: load the drill and set Z0 on the stock "
+		                 "top with it before the program, tool table lengths stay 0"
+		               : "tool lengths: touch-off per drill: at each M6 the sender or controller "
+		                 "must let you set Z0 on the stock top with the new drill");
+	else
+		comment(w, "tool lengths: the same stick-out for every drill, set with a gauge or a depth "
+		           "collar, Z0 is set once, with the first drill, tool table lengths are 0");
+	switch (o->park) {
+	case PLENUM_GCODE_PARK_G53:
+		if (o->park_xy)
+			commentf(w, "park: G53 Z%s then G53 X%s Y%s, machine coordinates: home the machine first",
+			         len_txt(w, a, sizeof a, o->park_z), len_txt(w, b, sizeof b, o->park_x),
+			         len_txt(w, c, sizeof c, o->park_y));
+		else
+			commentf(w, "park: G53 Z%s, machine coordinates, the top of Z travel once homed: home "
+			         "the machine first", len_txt(w, a, sizeof a, o->park_z));
+		break;
+	case PLENUM_GCODE_PARK_G30:
+		comment(w, "park: the G30 position, stored beforehand with G30.1; Z rises first");
+		break;
+	case PLENUM_GCODE_PARK_WORK:
+		commentf(w, "park: Z%s %s above the stock top, work coordinates",
+		         len_txt(w, a, sizeof a, o->change_z), u);
+		break;
+	}
+	size_t changes = t1 - t0 - 1;
+	commentf(w, "tool changes: %zu in this program, at the park position%s", changes,
+	         split && p->nparts > 1 ? ", the next drill has its own program" : "");
+	commentf(w, "heights %s: safe %s, retract %s", u, len_txt(w, a, sizeof a, o->safe_z),
+	         len_txt(w, b, sizeof b, o->retract_z));
+	if (p->material == PLENUM_GCODE_MATERIAL_POLYCARBONATE)
+		commentf(w, "polycarbonate: %.2f m/min at the rim, 0.0127 mm per edge, peck drilling and "
+		         "compressed air at the drill, never cutting oil, which crazes it: Highline "
+		         "Plastics, Drilling Holes in Polycarbonate Sheet", p->surface_speed * 60);
+	else if (p->material == PLENUM_GCODE_MATERIAL_ACRYLIC)
+		commentf(w, "acrylic: %.2f m/min at the rim, 0.1 mm per revolution: Evonik, Machining "
+		         "PLEXIGLAS, 311-1, twist drills", p->surface_speed * 60);
+	int pecks = 0;
+	for (size_t t = t0; t < t1; t++)
+		pecks |= p->tools[t].peck > 0;
+	if (pecks)
+		commentf(w, "pecks: %s%s", o->peck == PLENUM_GCODE_AUTO ? "one drill diameter each" : "as given",
+		         o->dialect == PLENUM_GCODE_LINUXCNC ? ", G83 Q" : "");
+	if (coolant_word(p))
+		commentf(w, "coolant: %s with the spindle, for the air blast at the drill%s", coolant_word(p),
+		         p->coolant == PLENUM_GCODE_COOLANT_MIST && o->dialect == PLENUM_GCODE_GRBL
+		                 ? ", GRBL needs ENABLE_M7 for it"
+		                 : "");
+	if (o->exit_feed < 1)
+		commentf(w, "breakthrough: feed x %s from %s %s above the far face down, so that the drill "
+		         "does not chip the sheet as it exits", num(a, sizeof a, o->exit_feed, 3),
+		         len_txt(w, b, sizeof b, o->exit_lead), u);
+	if (o->spot > 0)
+		commentf(w, "spot drill pass first: tool %d, a 1/8 in 90 deg spot drill, %s %s deep at "
+		         "every hole", PLENUM_GCODE_SPOT_TOOL, len_txt(w, a, sizeof a, o->spot), u);
+	for (size_t t = t0; t < t1; t++) {
 		const plenum_gcode_tool *tl = &p->tools[t];
+		if (!tl->drill) {
+			commentf(w, "T%d: spot drill, %zu holes, depth %s %s, S%.0f, F%s %s/min", tl->number,
+			         tl->count, len_txt(w, b, sizeof b, tl->depth), u, tl->rpm,
+			         feed_txt(w, c, sizeof c, tl->feed), u);
+			continue;
+		}
 		commentf(w, "T%d: drill #%d, %s mm = %.4f in, %zu %s, depth %s %s, S%.0f, F%s %s/min",
-		         tl->drill, tl->drill, num(a, sizeof a, tl->diameter * 1e3, 4),
+		         tl->number, tl->drill, num(a, sizeof a, tl->diameter * 1e3, 4),
 		         plenum_drill_inches(tl->drill), tl->count, tl->count == 1 ? "hole" : "holes",
-		         len_txt(w, b, sizeof b, tl->depth), u,
-		         tl->rpm, num(c, sizeof c, tl->feed * 60 * w->scale, w->feed_decimals), u);
+		         len_txt(w, b, sizeof b, tl->depth), u, tl->rpm, feed_txt(w, c, sizeof c, tl->feed), u);
 	}
 	double saved = p->design_length > 0 ? 100.0 * (1 - p->path_length / p->design_length) : 0;
 	commentf(w, "rapid path %s %s, design order %s %s, %.1f percent shorter",
 	         num(a, sizeof a, p->path_length * w->scale, 2), u,
 	         num(b, sizeof b, p->design_length * w->scale, 2), u, saved);
+	char tt[32], tf[32], tr[32], td[32];
+	duration(tt, sizeof tt, timed->t_feed + timed->t_rapid + timed->t_dwell);
+	duration(tf, sizeof tf, timed->t_feed);
+	duration(tr, sizeof tr, timed->t_rapid);
+	duration(td, sizeof td, timed->t_dwell);
+	commentf(w, "estimated time %s: cutting %s, rapids %s at %s %s/min, dwells %s, not counted: tool changes, "
+	         "pauses and moves to and from the park position", tt, tf, tr,
+	         feed_txt(w, a, sizeof a, o->rapid_rate), u, td);
+	if (p->surface_speed > 0 && o->rpm > 0 &&
+	    (p->speed_ratio_max > PLENUM_GCODE_SPEED_WARN ||
+	     p->speed_ratio_min < 1.0 / PLENUM_GCODE_SPEED_WARN))
+		commentf(w, "WARNING: S%.0f cuts at %.1f-%.1f times the surface speed of %s, %.2f m/min",
+		         o->rpm, p->speed_ratio_min, p->speed_ratio_max,
+		         plenum_gcode_material_to_string(p->material), p->surface_speed * 60);
 	if (p->blind)
 		comment(w, "the depth does not go through the stock: blind holes");
 }
 
-static void tool_change(writer *w, const plenum_gcode_tool *t)
+/* One program for tools [t0, t1) of plan p. */
+static int write_program(plenum_buf *out, const plenum_design *d, const plenum_gcode_options *o,
+                         const plenum_gcode_plan *p, size_t t0, size_t t1, int split)
 {
-	const plenum_gcode_options *o = w->o;
-	char z[48], a[48];
-	int m6 = o->dialect != PLENUM_GCODE_GRBL && !o->no_m6;
-	emit(w, "M5");
-	emit(w, "G0 Z%s", len_txt(w, z, sizeof z, o->change_z));
-	if (m6) {
-		emit(w, "T%d M6", t->drill);
-		if (o->dialect == PLENUM_GCODE_LINUXCNC)
-			emit(w, "G43 H%d", t->drill);
-	} else {
-		/* no tool length offset here: each drill sits at its own length in
-		 * the collet, so Z0 must be set again on the stock top */
-		emit(w, "T%d", t->drill);
-		if (o->dialect == PLENUM_GCODE_GRBL)
-			emit(w, "M0 ; load drill #%d, %s mm, tool %d, set Z0 on the stock top, then resume",
-			     t->drill, num(a, sizeof a, t->diameter * 1e3, 4), t->drill);
-		else
-			emit(w, "M0 (load drill #%d, %s mm, tool %d, set Z0 on the stock top, then resume)",
-			     t->drill, num(a, sizeof a, t->diameter * 1e3, 4), t->drill);
+	plenum_buf hb = PLENUM_BUF_INIT, bb = PLENUM_BUF_INIT;
+	int mm_units = o->units == PLENUM_GCODE_MM;
+	writer w = {.b = &bb, .o = o, .p = p, .scale = mm_units ? 1e3 : 1.0 / PLENUM_INCH,
+	            .decimals = mm_units ? 4 : 5, .feed_decimals = mm_units ? 1 : 3,
+	            .xy_known = 1, .z_known = 0};
+	int rc;
+	body(&w, d, t0, t1, split);
+	writer h = w;
+	h.b = &hb;
+	h.rc = 0;
+	if (o->dialect == PLENUM_GCODE_LINUXCNC)
+		emit(&h, "%%");
+	header(&h, d, t0, t1, split, &w);
+	if ((rc = w.rc) < 0 || (rc = h.rc) < 0)
+		goto done;
+	if (o->dialect == PLENUM_GCODE_LINUXCNC && (rc = plenum_buf_append(&bb, "%\n", 2)) < 0)
+		goto done;
+	size_t mark = out->len;
+	if ((rc = plenum_buf_append(out, hb.data, hb.len)) < 0 ||
+	    (rc = plenum_buf_append(out, bb.data, bb.len)) < 0) {
+		out->len = mark;
+		goto done;
 	}
-	emit(w, "S%.0f M3", t->rpm);
-	if (o->spinup > 0 && o->dialect != PLENUM_GCODE_GENERIC)
-		emit(w, "G4 P%s", num(a, sizeof a, o->spinup, 3));
-}
-
-/* One hole as plain moves, the same cut as LinuxCNC's G81 or G83 with G98:
- * rapid to the R plane, feed (in pecks measured from R), rapid back up. */
-static void expanded_hole(writer *w, const plenum_gcode_tool *t, double x, double y, int first)
-{
-	const plenum_gcode_options *o = w->o;
-	char bx[48], by[48], bz[48], bf[48];
-	emit(w, "G0 X%s Y%s", len_txt(w, bx, sizeof bx, x), len_txt(w, by, sizeof by, y));
-	if (first)
-		emit(w, "G0 Z%s", len_txt(w, bz, sizeof bz, o->safe_z));
-	emit(w, "G0 Z%s", len_txt(w, bz, sizeof bz, o->retract_z));
-	const char *f = num(bf, sizeof bf, t->feed * 60 * w->scale, w->feed_decimals);
-	double bottom = -t->depth;
-	if (o->peck > 0) {
-		for (double cur = o->retract_z - o->peck; cur > bottom; cur -= o->peck) {
-			emit(w, "G1 Z%s F%s", len_txt(w, bz, sizeof bz, cur), f);
-			emit(w, "G0 Z%s", len_txt(w, bz, sizeof bz, o->retract_z));
-			emit(w, "G0 Z%s", len_txt(w, bz, sizeof bz, cur + PLENUM_GCODE_PECK_CLEARANCE));
-		}
-	}
-	emit(w, "G1 Z%s F%s", len_txt(w, bz, sizeof bz, bottom), f);
-	emit(w, "G0 Z%s", len_txt(w, bz, sizeof bz, o->safe_z));
+done:
+	plenum_buf_free(&hb);
+	plenum_buf_free(&bb);
+	return rc;
 }
 
 int plenum_gcode_write(plenum_buf *out, const plenum_design *d,
@@ -842,7 +1423,6 @@ int plenum_gcode_write(plenum_buf *out, const plenum_design *d,
 {
 	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
 	plenum_gcode_plan p = PLENUM_GCODE_PLAN_INIT;
-	plenum_buf b = PLENUM_BUF_INIT;
 	if (opts)
 		o = *opts;
 	if (plan)
@@ -850,55 +1430,14 @@ int plenum_gcode_write(plenum_buf *out, const plenum_design *d,
 	int rc = plenum_gcode_plan_make(&p, d, &o);
 	if (rc < 0)
 		goto done;
-	writer w = {&b, &o, o.units == PLENUM_GCODE_MM ? 1e3 : 1.0 / PLENUM_INCH,
-	            o.units == PLENUM_GCODE_MM ? 4 : 5, o.units == PLENUM_GCODE_MM ? 1 : 3, 0};
-	int lcnc = o.dialect == PLENUM_GCODE_LINUXCNC;
-	if (lcnc)
-		emit(&w, "%%");
-	header(&w, d, &p);
-	emit(&w, "G17 G90 G94 %s", o.units == PLENUM_GCODE_MM ? "G21" : "G20");
-	if (lcnc)
-		emit(&w, "G40 G49 G80");
-	char bx[48], by[48], bz[48], br[48], bq[48], bf[48];
-	for (size_t t = 0; t < p.ntools; t++) {
-		const plenum_gcode_tool *tl = &p.tools[t];
-		tool_change(&w, tl);
-		for (size_t k = 0; k < tl->count; k++) {
-			const plenum_hole *h = &d->holes[p.order[tl->first + k]];
-			double x = h->x - p.origin_x, y = h->y - p.origin_y;
-			if (!lcnc) {
-				expanded_hole(&w, tl, x, y, k == 0);
-				continue;
-			}
-			len_txt(&w, bx, sizeof bx, x);
-			len_txt(&w, by, sizeof by, y);
-			if (k > 0) {
-				emit(&w, "X%s Y%s", bx, by);
-				continue;
-			}
-			/* G98: back to the initial level (the safe height) after each hole */
-			emit(&w, "G0 X%s Y%s", bx, by);
-			emit(&w, "G0 Z%s", len_txt(&w, bz, sizeof bz, o.safe_z));
-			len_txt(&w, bz, sizeof bz, -tl->depth);
-			len_txt(&w, br, sizeof br, o.retract_z);
-			num(bf, sizeof bf, tl->feed * 60 * w.scale, w.feed_decimals);
-			if (o.peck > 0)
-				emit(&w, "G98 G83 X%s Y%s Z%s R%s Q%s F%s", bx, by, bz, br,
-				     len_txt(&w, bq, sizeof bq, o.peck), bf);
-			else
-				emit(&w, "G98 G81 X%s Y%s Z%s R%s F%s", bx, by, bz, br, bf);
-		}
-		if (lcnc)
-			emit(&w, "G80");
-	}
-	emit(&w, "M5");
-	emit(&w, "G0 Z%s", len_txt(&w, bz, sizeof bz, o.change_z));
-	emit(&w, "M2");
-	if (lcnc)
-		emit(&w, "%%");
-	if ((rc = w.rc) < 0)
+	if (!plenum_gcode_one_program(&p, &o)) {
+		rc = plenum_error(PLENUM_EINPUT,
+		                  "%zu drills with a touch-off each cannot be one program: neither LinuxCNC "
+		                  "nor GRBL lets you set Z0 while a program is paused; write one program "
+		                  "per tool, or set every drill at the same stick-out", p.ntools);
 		goto done;
-	if ((rc = plenum_buf_append(out, b.data, b.len)) < 0)
+	}
+	if ((rc = write_program(out, d, &o, &p, 0, p.ntools, 0)) < 0)
 		goto done;
 	if (plan) {
 		*plan = p;
@@ -906,7 +1445,76 @@ int plenum_gcode_write(plenum_buf *out, const plenum_design *d,
 		p.order = NULL;
 	}
 done:
-	plenum_buf_free(&b);
 	plenum_gcode_plan_free(&p);
+	return rc;
+}
+
+int plenum_gcode_write_part(plenum_buf *out, const plenum_design *d,
+                            const plenum_gcode_options *opts, size_t part,
+                            plenum_gcode_plan *plan)
+{
+	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
+	plenum_gcode_plan p = PLENUM_GCODE_PLAN_INIT;
+	if (opts)
+		o = *opts;
+	if (plan)
+		*plan = p;
+	int rc = plenum_gcode_plan_make(&p, d, &o);
+	if (rc < 0)
+		goto done;
+	if (part >= p.nparts) {
+		rc = plenum_error(PLENUM_EINPUT, "program %zu of a job of %zu programs", part + 1, p.nparts);
+		goto done;
+	}
+	if ((rc = write_program(out, d, &o, &p, part, part + 1, 1)) < 0)
+		goto done;
+	if (plan) {
+		*plan = p;
+		p.tools = NULL;
+		p.order = NULL;
+	}
+done:
+	plenum_gcode_plan_free(&p);
+	return rc;
+}
+
+int plenum_gcode_tool_table(plenum_buf *out, const plenum_gcode_plan *plan,
+                            const plenum_gcode_options *opts)
+{
+	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
+	if (opts)
+		o = *opts;
+	int mm_units = o.units == PLENUM_GCODE_MM;
+	double scale = mm_units ? 1e3 : 1.0 / PLENUM_INCH;
+	char line[256], dia[48];
+	size_t mark = out->len;
+	int rc = 0;
+	locale_t old = plenum_c_locale_push();
+	int n = snprintf(line, sizeof line,
+	                 ";LinuxCNC tool table written by plenum %s: tool n is ANSI number drill #n,\n"
+	                 ";diameters in %s, the program's units, which must be the machine's\n"
+	                 ";([TRAJ]LINEAR_UNITS); lengths 0: Z0 is set with each drill in the spindle\n",
+	                 PLENUM_VERSION, mm_units ? "mm" : "in");
+	plenum_c_locale_pop(old);
+	if ((rc = plenum_buf_append(out, line, (size_t)n)) < 0)
+		goto done;
+	for (size_t t = 0; t < plan->ntools; t++) {
+		const plenum_gcode_tool *tl = &plan->tools[t];
+		num(dia, sizeof dia, tl->diameter * scale, mm_units ? 4 : 5);
+		old = plenum_c_locale_push();
+		if (tl->drill)
+			n = snprintf(line, sizeof line, "T%d P%d Z0 D%s ;drill #%d %.4f in %.4f mm\n", tl->number,
+			             tl->number, dia, tl->drill, plenum_drill_inches(tl->drill),
+			             tl->diameter * 1e3);
+		else
+			n = snprintf(line, sizeof line, "T%d P%d Z0 D%s ;1/8 in 90 deg spot drill\n",
+			             tl->number, tl->number, dia);
+		plenum_c_locale_pop(old);
+		if ((rc = plenum_buf_append(out, line, (size_t)n)) < 0)
+			goto done;
+	}
+done:
+	if (rc < 0)
+		out->len = mark;
 	return rc;
 }

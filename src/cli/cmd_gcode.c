@@ -1,7 +1,10 @@
-/* src/cli/cmd_gcode.c: `plenum gcode DESIGN -o OUT.ngc`, a CNC drilling
- * program for LinuxCNC, GRBL or a generic controller (include/plenum/gcode.h). */
+/* src/cli/cmd_gcode.c: `plenum gcode DESIGN -o OUT.ngc`, CNC drilling
+ * programs for LinuxCNC, GRBL or a generic controller, one per tool when the
+ * drills are touched off one by one, and LinuxCNC's tool table
+ * (include/plenum/gcode.h). */
 #include <getopt.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "cli.h"
 #include "plenum/gcode.h"
@@ -9,16 +12,44 @@
 static void help(void)
 {
 	printf("usage: plenum gcode DESIGN -o OUT.ngc [OPTIONS]\n\n"
-	       "Writes a CNC drilling program for DESIGN (.xml, .tsv or .svg).  One tool per\n"
+	       "Writes CNC drilling programs for DESIGN (.xml, .tsv or .svg).  One tool per\n"
 	       "number drill, smallest first, tool number = drill number; within a tool the\n"
-	       "holes follow a nearest-neighbour tour improved by 2-opt.  Z0 is the top of\n"
-	       "the stock, so every cut is at negative Z.\n\n"
-	       "Options:\n"
-	       "  -o, --output FILE      the program (\"-\" for standard output); required\n"
-	       "  --dialect D            linuxcnc (G81/G83 cycles, M6, G43), grbl (plain\n"
-	       "                         G0/G1 moves, M0 tool changes) or generic (plain\n"
+	       "holes follow a nearest-neighbour tour from the sheet centre improved by\n"
+	       "2-opt, the order whose numbers the template prints, for every origin.  Z0 is\n"
+	       "the top of the stock, so every cut is at negative Z.\n\n"
+	       "With a touch-off per drill (the default) a job of several drills is one\n"
+	       "program per tool, OUT-1-T40.ngc, OUT-2-T35.ngc, ...: neither LinuxCNC nor\n"
+	       "GRBL lets the operator set Z0 while a program is paused.  Each starts by\n"
+	       "rising to the park height, says which drill to load and how to set Z0, and\n"
+	       "ends parked.\n\n"
+	       "Options:\n");
+	printf(
+	       "  -o, --output FILE      the program (\"-\" for standard output, one program\n"
+	       "                         only); required\n"
+	       "  --dialect D            linuxcnc (G81/G83 cycles, M6, G43, MSG prompts),\n"
+	       "                         grbl (plain G0/G1 moves, no M6) or generic (plain\n"
 	       "                         moves, M6); default linuxcnc\n"
-	       "  --units U              mm (G21) or in (G20); default mm\n"
+	       "  --tool-length T        touch-off: Z0 set on the stock top with each drill\n"
+	       "                         (default); same: every drill at one stick-out, Z0\n"
+	       "                         set once, tool changes inside one program\n"
+	       "  --split                one program per tool, whatever the tool lengths\n"
+	       "  --no-split             one program (needs --tool-length same, or M6 that\n"
+	       "                         the sender handles: --keep-m6, generic)\n"
+	       "  --keep-m6              grbl: T<n> M6 for a sender that handles it (bCNC,\n"
+	       "                         CNCjs, grblHAL) instead of M0\n"
+	       "  --no-m6                linuxcnc, generic: M0 pauses instead of M6\n"
+	       "  --tool-table FILE      also write the LinuxCNC tool table (tool.tbl) of\n"
+	       "                         the tools, in the program's units\n"
+	       "  --park P               tool changes and the end: g53 (G53 G0 Z, machine\n"
+	       "                         coordinates; default), g30 (the position stored\n"
+	       "                         with G30.1) or work (--change-z above the stock)\n"
+	       "  --park-z LEN           machine Z of the g53 park; default 0mm, the top\n"
+	       "                         of travel of a homed machine\n"
+	       "  --park-xy X,Y          g53: also park at machine X,Y (lengths with units)\n"
+	       "  --change-z LEN         park height above the stock for --park work;\n"
+	       "                         default 25mm\n"
+	       );
+	printf("  --units U              mm (G21) or in (G20); default mm\n"
 	       "  --origin O             X0 Y0 at the sheet's center, its lower-left corner,\n"
 	       "                         or the point X,Y of the design (lengths with units,\n"
 	       "                         measured from the sheet centre); default center\n"
@@ -28,27 +59,38 @@ static void help(void)
 	       "  --breakthrough LEN     margin below the drill point; default 0.5mm\n"
 	       "  --safe-z LEN           height of rapids between holes; default 5mm\n"
 	       "  --retract-z LEN        R plane, where feeding starts; default 2mm\n"
-	       "  --change-z LEN         height for tool changes and the end; default 25mm\n"
-	       "  --peck LEN             peck drilling (G83 Q) with this step; default none\n"
-	       "  --material M           polycarbonate or acrylic, for speeds and feeds;\n"
+	       "  --peck LEN|none        peck drilling (G83 Q) with this step; default one\n"
+	       "                         drill diameter for polycarbonate, none for acrylic\n"
+	       "  --coolant C            none, mist (M7) or flood (M8), on with the spindle,\n"
+	       "                         for an air blast; default flood for polycarbonate,\n"
+	       "                         none for acrylic\n"
+	       "  --exit-feed F          feed through the far face as a fraction (0.5 or\n"
+	       "                         50%%) of the feed, from 0.5mm above it; default 0.5,\n"
+	       "                         1 for none\n"
+	       "  --spot DEPTH           a spot drill pass (T100, 1/8 in 90 deg) this deep\n"
+	       "                         at every hole before the drills; default none\n"
+	       );
+	printf("  --material M           polycarbonate or acrylic, for speeds and feeds;\n"
 	       "                         default the design's sheet material\n"
 	       "  --rpm N                spindle speed for every tool (rev/min); default\n"
-	       "                         from the material's surface speed\n"
+	       "                         from the material's surface speed; warned when more\n"
+	       "                         than 2 x off it\n"
 	       "  --feed RATE            plunge feed for every tool (120mm/min, 4in/min,\n"
 	       "                         2mm/s); default from the material's chip load\n"
-	       "  --no-m6                tool changes as spindle stop, rise and M0 pause\n"
-	       "                         (always so for grbl, which rejects M6)\n"
+	       "  --rapid-rate RATE      rapid rate of the time estimate; default 1000mm/min\n"
 	       "  -h, --help             show this help\n\n"
 	       "Refused (exit 1): safe or retract height at or below the stock top, a\n"
 	       "depth above 3 x the thickness, speeds or feeds outside 100-60000 rev/min\n"
 	       "and 1-5000 mm/min, a hole outside the sheet, an invalid design.\n"
 	       "The header and standard error give the rapid path length against the\n"
-	       "design's own order.\n");
+	       "design's own order and the estimated time.\n");
 }
 
 enum {
 	OPT_DIALECT = 256, OPT_UNITS, OPT_ORIGIN, OPT_THICKNESS, OPT_DEPTH, OPT_BREAK,
-	OPT_SAFE, OPT_RETRACT, OPT_CHANGE, OPT_PECK, OPT_MATERIAL, OPT_RPM, OPT_FEED, OPT_NO_M6
+	OPT_SAFE, OPT_RETRACT, OPT_CHANGE, OPT_PECK, OPT_MATERIAL, OPT_RPM, OPT_FEED, OPT_NO_M6,
+	OPT_KEEP_M6, OPT_SPLIT, OPT_NO_SPLIT, OPT_TOOL_LENGTH, OPT_TOOL_TABLE, OPT_PARK,
+	OPT_PARK_Z, OPT_PARK_XY, OPT_COOLANT, OPT_EXIT_FEED, OPT_SPOT, OPT_RAPID
 };
 
 /* A length that must be positive: a non-positive one is bad input (exit 1). */
@@ -58,6 +100,45 @@ static int positive(const char *opt, double v)
 		return CLI_OK;
 	cli_error("%s must be a positive length", opt);
 	return CLI_FAIL;
+}
+
+/* "0.5" or "50%": a fraction. */
+static int fraction(const char *cmd, const char *opt, const char *text, double *out)
+{
+	char buf[64];
+	size_t n = strlen(text);
+	int percent = n > 0 && text[n - 1] == '%';
+	if (n >= sizeof buf)
+		return cli_usage(cmd, "%s: value too long", opt);
+	memcpy(buf, text, n + 1);
+	if (percent)
+		buf[n - 1] = '\0';
+	if (cli_number(cmd, opt, buf, out))
+		return CLI_USAGE;
+	if (percent)
+		*out /= 100.0;
+	return CLI_OK;
+}
+
+/* OUT-K-T<n>.EXT for program k (from 0) of n, K zero-padded so that the
+ * names sort in the order they run. */
+static char *part_name(const char *output, size_t k, size_t n, int tool)
+{
+	const char *slash = strrchr(output, '/');
+	const char *dot = strrchr(output, '.');
+	if (dot && (dot == output || (slash && dot < slash) || dot[-1] == '/'))
+		dot = NULL;
+	size_t stem = dot ? (size_t)(dot - output) : strlen(output);
+	char digits[24], padded[48];
+	snprintf(digits, sizeof digits, "%zu", n);
+	snprintf(padded, sizeof padded, "%zu", k + 1);
+	size_t pad = strlen(digits) - strlen(padded);
+	size_t len = strlen(output) + 80;
+	char *name = malloc(len);
+	if (name)
+		snprintf(name, len, "%.*s-%.*s%s-T%d%s", (int)stem, output, (int)pad, "0000000000000000000000",
+		         padded, tool, dot ? dot : "");
+	return name;
 }
 
 int cmd_gcode(int argc, char **argv)
@@ -78,15 +159,30 @@ int cmd_gcode(int argc, char **argv)
 		{"rpm", required_argument, NULL, OPT_RPM},
 		{"feed", required_argument, NULL, OPT_FEED},
 		{"no-m6", no_argument, NULL, OPT_NO_M6},
+		{"keep-m6", no_argument, NULL, OPT_KEEP_M6},
+		{"split", no_argument, NULL, OPT_SPLIT},
+		{"no-split", no_argument, NULL, OPT_NO_SPLIT},
+		{"tool-length", required_argument, NULL, OPT_TOOL_LENGTH},
+		{"tool-table", required_argument, NULL, OPT_TOOL_TABLE},
+		{"park", required_argument, NULL, OPT_PARK},
+		{"park-z", required_argument, NULL, OPT_PARK_Z},
+		{"park-xy", required_argument, NULL, OPT_PARK_XY},
+		{"coolant", required_argument, NULL, OPT_COOLANT},
+		{"exit-feed", required_argument, NULL, OPT_EXIT_FEED},
+		{"spot", required_argument, NULL, OPT_SPOT},
+		{"rapid-rate", required_argument, NULL, OPT_RAPID},
 		{"help", no_argument, NULL, 'h'},
 		{NULL, 0, NULL, 0}
 	};
-	const char *cmd = "gcode", *output = NULL;
+	const char *cmd = "gcode", *output = NULL, *table_path = NULL;
 	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
 	plenum_design d;
-	plenum_buf prog = PLENUM_BUF_INIT;
+	plenum_buf *progs = NULL;
+	char **names = NULL;
+	size_t nprogs = 0;
+	plenum_buf table = PLENUM_BUF_INIT;
 	plenum_gcode_plan plan = PLENUM_GCODE_PLAN_INIT;
-	int loaded = 0, rc = CLI_OK, c;
+	int loaded = 0, rc = CLI_OK, c, split = -1;
 	double v;
 	optind = 1;
 	opterr = 0;
@@ -115,20 +211,29 @@ int cmd_gcode(int argc, char **argv)
 				return cli_usage(cmd, "--origin: %s", plenum_error_message());
 			}
 			break;
+		case OPT_PECK:
+			if (!strcmp(optarg, "none")) {
+				o.peck = 0;
+				break;
+			}
+			/* fall through */
 		case OPT_THICKNESS:
 		case OPT_DEPTH:
 		case OPT_BREAK:
 		case OPT_SAFE:
 		case OPT_RETRACT:
 		case OPT_CHANGE:
-		case OPT_PECK: {
+		case OPT_PARK_Z:
+		case OPT_SPOT: {
 			const char *name = c == OPT_THICKNESS ? "--thickness" : c == OPT_DEPTH ? "--depth"
 			                 : c == OPT_BREAK ? "--breakthrough" : c == OPT_SAFE ? "--safe-z"
 			                 : c == OPT_RETRACT ? "--retract-z" : c == OPT_CHANGE ? "--change-z"
+			                 : c == OPT_PARK_Z ? "--park-z" : c == OPT_SPOT ? "--spot"
 			                 : "--peck";
 			if (cli_qty(cmd, name, optarg, PLENUM_QTY_LENGTH, &v))
 				return CLI_USAGE;
-			if ((c == OPT_THICKNESS || c == OPT_DEPTH || c == OPT_PECK) && positive(name, v))
+			if ((c == OPT_THICKNESS || c == OPT_DEPTH || c == OPT_PECK || c == OPT_SPOT) &&
+			    positive(name, v))
 				return CLI_FAIL;
 			switch (c) {
 			case OPT_THICKNESS: o.thickness = v; break;
@@ -137,13 +242,40 @@ int cmd_gcode(int argc, char **argv)
 			case OPT_SAFE: o.safe_z = v; break;
 			case OPT_RETRACT: o.retract_z = v; break;
 			case OPT_CHANGE: o.change_z = v; break;
+			case OPT_PARK_Z: o.park_z = v; break;
+			case OPT_SPOT: o.spot = v; break;
 			default: o.peck = v; break;
 			}
 			break;
 		}
+		case OPT_PARK_XY:
+			if (cli_qty_pair(cmd, "--park-xy", optarg, PLENUM_QTY_LENGTH, &o.park_x, &o.park_y))
+				return CLI_USAGE;
+			o.park_xy = 1;
+			break;
 		case OPT_MATERIAL:
 			if (plenum_gcode_material_from_string(&o.material, optarg) < 0)
 				return cli_usage(cmd, "--material: %s", plenum_error_message());
+			break;
+		case OPT_TOOL_LENGTH:
+			if (plenum_gcode_tool_length_from_string(&o.tool_length, optarg) < 0)
+				return cli_usage(cmd, "--tool-length: %s", plenum_error_message());
+			break;
+		case OPT_PARK:
+			if (plenum_gcode_park_from_string(&o.park, optarg) < 0)
+				return cli_usage(cmd, "--park: %s", plenum_error_message());
+			break;
+		case OPT_COOLANT:
+			if (plenum_gcode_coolant_from_string(&o.coolant, optarg) < 0)
+				return cli_usage(cmd, "--coolant: %s", plenum_error_message());
+			break;
+		case OPT_EXIT_FEED:
+			if (fraction(cmd, "--exit-feed", optarg, &o.exit_feed))
+				return CLI_USAGE;
+			if (!(o.exit_feed > 0 && o.exit_feed <= 1)) {
+				cli_error("--exit-feed %s is not a fraction of the feed between 0 and 1", optarg);
+				return CLI_FAIL;
+			}
 			break;
 		case OPT_RPM:
 			if (cli_number(cmd, "--rpm", optarg, &o.rpm))
@@ -155,15 +287,32 @@ int cmd_gcode(int argc, char **argv)
 			}
 			break;
 		case OPT_FEED:
-			if (plenum_gcode_parse_feed(&o.feed, optarg) < 0)
-				return cli_usage(cmd, "--feed: %s", plenum_error_message());
-			if (!(o.feed >= PLENUM_GCODE_FEED_MIN && o.feed <= PLENUM_GCODE_FEED_MAX)) {
-				cli_error("--feed %s is outside the sane range 1-5000 mm/min", optarg);
+		case OPT_RAPID: {
+			const char *name = c == OPT_FEED ? "--feed" : "--rapid-rate";
+			double *dst = c == OPT_FEED ? &o.feed : &o.rapid_rate;
+			double max = c == OPT_FEED ? PLENUM_GCODE_FEED_MAX : 100.0 / 60.0;
+			if (plenum_gcode_parse_feed(dst, optarg) < 0)
+				return cli_usage(cmd, "%s: %s", name, plenum_error_message());
+			if (!(*dst >= PLENUM_GCODE_FEED_MIN && *dst <= max)) {
+				cli_error("%s %s is outside the sane range 1-%.0f mm/min", name, optarg, max * 60e3);
 				return CLI_FAIL;
 			}
 			break;
+		}
 		case OPT_NO_M6:
 			o.no_m6 = 1;
+			break;
+		case OPT_KEEP_M6:
+			o.keep_m6 = 1;
+			break;
+		case OPT_SPLIT:
+			split = 1;
+			break;
+		case OPT_NO_SPLIT:
+			split = 0;
+			break;
+		case OPT_TOOL_TABLE:
+			table_path = optarg;
 			break;
 		case ':':
 			return cli_usage(cmd, "%s needs a value", argv[optind - 1]);
@@ -176,16 +325,71 @@ int cmd_gcode(int argc, char **argv)
 		                                     : "expected one DESIGN, got %d arguments", argc - optind);
 	if (!output)
 		return cli_usage(cmd, "-o OUT.ngc is required (\"-\" for standard output)");
+	if (o.keep_m6 && o.no_m6)
+		return cli_usage(cmd, "--keep-m6 and --no-m6 contradict each other");
+	if (table_path && !strcmp(table_path, "-"))
+		return cli_usage(cmd, "--tool-table needs a file name");
 
 	loaded = 1;
 	if ((rc = cli_load_design(argv[optind], &d, NULL)) != CLI_OK)
 		goto done;
-	if (plenum_gcode_write(&prog, &d, &o, &plan) < 0) {
+	/* the plan once, for its warnings and the number of programs */
+	o.warn = cli_warn_cb;
+	if (plenum_gcode_plan_make(&plan, &d, &o) < 0) {
 		cli_lib_error();
 		rc = CLI_FAIL;
 		goto done;
 	}
-	if (plenum_write_file_atomic(output, prog.data, prog.len) < 0) {
+	o.warn = NULL;
+	int one = plenum_gcode_one_program(&plan, &o);
+	if (split == 0 && !one) {
+		rc = cli_usage(cmd, "--no-split: %zu drills touched off one by one need a program each "
+		               "(neither LinuxCNC nor GRBL lets you set Z0 at a pause); give "
+		               "--tool-length same%s", plan.ntools,
+		               o.dialect == PLENUM_GCODE_GRBL ? " or --keep-m6" : "");
+		goto done;
+	}
+	if (split < 0)
+		split = !one;
+	if (split && !strcmp(output, "-")) {
+		rc = cli_usage(cmd, "%zu programs, one per tool, cannot go to standard output; give "
+		               "-o FILE%s", plan.nparts, one ? "" : " or --tool-length same");
+		goto done;
+	}
+	nprogs = split ? plan.nparts : 1;
+	progs = calloc(nprogs, sizeof *progs);
+	names = calloc(nprogs, sizeof *names);
+	if (!progs || !names) {
+		cli_error("out of memory");
+		rc = CLI_FAIL;
+		goto done;
+	}
+	for (size_t k = 0; k < nprogs; k++) {
+		int wrc = split ? plenum_gcode_write_part(&progs[k], &d, &o, k, NULL)
+		                : plenum_gcode_write(&progs[k], &d, &o, NULL);
+		names[k] = split ? part_name(output, k, nprogs, plan.tools[k].number) : strdup(output);
+		if (wrc < 0 || !names[k]) {
+			if (wrc < 0)
+				cli_lib_error();
+			else
+				cli_error("out of memory");
+			rc = CLI_FAIL;
+			goto done;
+		}
+	}
+	if (table_path && plenum_gcode_tool_table(&table, &plan, &o) < 0) {
+		cli_lib_error();
+		rc = CLI_FAIL;
+		goto done;
+	}
+	/* everything is made before the first file is written */
+	for (size_t k = 0; k < nprogs; k++)
+		if (plenum_write_file_atomic(names[k], progs[k].data, progs[k].len) < 0) {
+			cli_lib_error();
+			rc = CLI_FAIL;
+			goto done;
+		}
+	if (table_path && plenum_write_file_atomic(table_path, table.data, table.len) < 0) {
 		cli_lib_error();
 		rc = CLI_FAIL;
 		goto done;
@@ -200,11 +404,29 @@ int cmd_gcode(int argc, char **argv)
 	        plan.nholes, plan.ntools, plenum_gcode_dialect_to_string(o.dialect),
 	        plan.path_length * scale, u, plan.design_length * scale, u,
 	        plan.design_length > 0 ? 100.0 * (1 - plan.path_length / plan.design_length) : 0.0,
-	        strcmp(output, "-") ? "; wrote " : "", strcmp(output, "-") ? output : "");
+	        !split && strcmp(output, "-") ? "; wrote " : "",
+	        !split && strcmp(output, "-") ? output : "");
+	if (split) {
+		fprintf(stderr, "plenum: gcode: one program per tool (%s), run in this order:\n",
+		        o.tool_length == PLENUM_GCODE_TOUCH_OFF ? "set Z0 with each drill before its program"
+		                                                : "--split");
+		for (size_t k = 0; k < nprogs; k++)
+			fprintf(stderr, "plenum:   %s\n", names[k]);
+	}
+	if (table_path)
+		fprintf(stderr, "plenum: gcode: tool table %s\n", table_path);
 done:
 	if (loaded)
 		plenum_design_free(&d);
-	plenum_buf_free(&prog);
+	for (size_t k = 0; k < nprogs; k++) {
+		if (progs)
+			plenum_buf_free(&progs[k]);
+		if (names)
+			free(names[k]);
+	}
+	free(progs);
+	free(names);
+	plenum_buf_free(&table);
 	plenum_gcode_plan_free(&plan);
 	return rc;
 }

@@ -2,11 +2,13 @@
 # LinuxCNC's rs274 prints (rs274 -g -t TOOLS PROG OUT) into the lines
 # "R|F x y z tool" (rapid or feed, end point in mm, the tool in the spindle)
 # that check-plunges.awk reads.  rs274 prints program units with four
-# decimals; inches are turned into mm here.
+# decimals; inches are turned into mm here.  CHANGE_TOOL names a slot of
+# the tool table, so the tool is the one SELECT_TOOL chose before it.
 BEGIN { scale = 1; tool = 0 }
 /USE_LENGTH_UNITS\(CANON_UNITS_INCHES\)/ { scale = 25.4 }
 /USE_LENGTH_UNITS\(CANON_UNITS_MM\)/ { scale = 1 }
-/CHANGE_TOOL\(/ { s = $0; sub(/.*CHANGE_TOOL\(/, "", s); sub(/\).*/, "", s); tool = s + 0 }
+/SELECT_TOOL\(/ { s = $0; sub(/.*SELECT_TOOL\(/, "", s); sub(/\).*/, "", s); selected = s + 0 }
+/CHANGE_TOOL\(/ { tool = selected }
 /STRAIGHT_TRAVERSE\(|STRAIGHT_FEED\(/ {
 	kind = ($0 ~ /STRAIGHT_TRAVERSE/) ? "R" : "F"
 	s = $0; sub(/.*STRAIGHT_[A-Z]*\(/, "", s); sub(/\).*/, "", s)

@@ -1,7 +1,9 @@
 # tests/gcode/check-plunges.awk: checks a drilling program's moves against
 # the holes it must drill.
-#   awk -v tol=MM -v lateral=MM [-v dump=FILE] -f check-plunges.awk TOOLS HOLES MOVES
-# TOOLS  a LinuxCNC tool table (tests/gcode/tools.tbl: T<n> ... D<diameter mm>)
+#   awk -v tol=MM -v lateral=MM [-v dump=FILE] [-v tunits=25.4] [-v spot=T -v spotdepth=MM]
+#       -f check-plunges.awk TOOLS HOLES MOVES
+# TOOLS  a LinuxCNC tool table (tests/gcode/tools.tbl, or one plenum wrote:
+#        T<n> ... D<diameter>, in mm unless tunits gives mm per table unit)
 # HOLES  one hole a line: x y diameter depth, mm, in the program's frame
 # MOVES  "R|F x y z tool" lines (canon2moves.awk, toolpath.js)
 # A plunge is the cutting (feed below Z0) done at one X,Y between two
@@ -9,14 +11,16 @@
 # only to cut deeper).  Every hole must be plunged exactly once, within tol of
 # its position and depth, with a tool whose diameter is the hole's; no move
 # may go sideways below `lateral` (the retract height), no feed below Z0 may
-# move sideways, and no rapid may enter stock not yet cut.  Prints "ok N"
-# or the problems and exits 1.  dump receives the plunges "x y z tool".
+# move sideways, and no rapid may enter stock not yet cut.  With spot, the
+# plunges of tool `spot` are a pass of their own: every hole spotted exactly
+# once, spotdepth deep.  Prints "ok N" or the problems and exits 1.  dump
+# receives the plunges "x y z tool" (the spot pass's too).
 function abs(v) { return v < 0 ? -v : v }
 function problem(msg) { if (++nerr <= 10) print "check-plunges: " msg; }
 FNR == 1 { part++ }
 part == 1 && $1 ~ /^T[0-9]+$/ {
 	t = substr($1, 2) + 0
-	for (i = 2; i <= NF; i++) if ($i ~ /^D[0-9.]+$/) diam[t] = substr($i, 2) + 0
+	for (i = 2; i <= NF; i++) if ($i ~ /^D[0-9.]+$/) diam[t] = substr($i, 2) * (tunits ? tunits : 1)
 	next
 }
 part == 2 && NF >= 4 { n++; hx[n] = $1; hy[n] = $2; hd[n] = $3; hz[n] = -$4; next }
@@ -24,7 +28,8 @@ part == 3 {
 	moves++
 	if ($1 == "?") { problem("a move that is neither a straight rapid nor a feed: " $0); next }
 	x = $2 + 0; y = $3 + 0; z = $4 + 0; tool = $5 + 0
-	side = abs(x - px) > 1e-7 || abs(y - py) > 1e-7
+	# the first move starts wherever the machine was: no side to judge
+	side = moves > 1 && (abs(x - px) > 1e-7 || abs(y - py) > 1e-7)
 	if (side) {
 		if (pz < lateral - 1e-6 || z < lateral - 1e-6)
 			problem(sprintf("sideways move to %g,%g at Z %g, below the retract height %g", x, y, (pz < z ? pz : z), lateral))
@@ -44,6 +49,21 @@ part == 3 {
 END {
 	if (moves == 0) problem("no moves")
 	for (p = 1; p <= np; p++) {
+		if (spot != "" && pt_[p] == spot + 0) {
+			if (dump != "") printf "%.6f %.6f %.6f %d\n", px_[p], py_[p], pz_[p], pt_[p] > dump
+			best = 0; bestd = 1e30
+			for (h = 1; h <= n; h++) {
+				d = abs(px_[p] - hx[h]) + abs(py_[p] - hy[h])
+				if (d < bestd) { bestd = d; best = h }
+			}
+			if (!best || abs(px_[p] - hx[best]) > tol || abs(py_[p] - hy[best]) > tol)
+				problem(sprintf("spot at %g,%g matches no hole (nearest off by %g mm)", px_[p], py_[p], bestd))
+			else if (spotted[best]++)
+				problem(sprintf("hole %d is spotted more than once", best))
+			else if (abs(pz_[p] + spotdepth) > tol)
+				problem(sprintf("hole %d is spotted to Z %g, expected %g", best, pz_[p], -spotdepth))
+			continue
+		}
 		best = 0; bestd = 1e30
 		for (h = 1; h <= n; h++) {
 			d = abs(px_[p] - hx[h]) + abs(py_[p] - hy[h])
@@ -63,8 +83,10 @@ END {
 		else if (abs(diam[pt_[p]] - hd[best]) > 1e-3)
 			problem(sprintf("hole %d (%.4f mm) is drilled with tool %d of %.4f mm", best, hd[best], pt_[p], diam[pt_[p]]))
 	}
-	for (h = 1; h <= n; h++)
+	for (h = 1; h <= n; h++) {
 		if (!done[h]) problem(sprintf("hole %d at %g,%g is never drilled", h, hx[h], hy[h]))
+		if (spot != "" && !spotted[h]) problem(sprintf("hole %d at %g,%g is never spotted", h, hx[h], hy[h]))
+	}
 	if (n == 0) problem("no holes expected")
 	if (nerr) exit 1
 	print "ok " np
