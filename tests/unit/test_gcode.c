@@ -1,7 +1,9 @@
 /* tests/unit/test_gcode.c: the G-code writer (include/plenum/gcode.h): hole
  * ordering (nearest neighbour checked against brute force, 2-opt never
  * longer and locally optimal), tools, depth, feeds and speeds, origins, the
- * dialects' words, and the refusals of issue 6.  The real interpreters
+ * dialects' words, and the refusals of issue 6; one program per tool, the
+ * order the template numbers for every origin, the tool table, shop
+ * practice and the speed warning of issue 15.  The real interpreters
  * (rs274, gcode-toolpath) run in tests/e2e/test_gcode.sh. */
 #include "harness.h"
 #include "plenum.h"
@@ -162,6 +164,26 @@ static void TEST_enums(void)
 		CHECK_EQ_INT(m, i);
 	}
 	CHECK(plenum_gcode_material_from_string(&m, "wood") < 0);
+	plenum_gcode_tool_length t;
+	for (int i = 0; i < 2; i++) {
+		CHECK_EQ_INT(plenum_gcode_tool_length_from_string(&t, plenum_gcode_tool_length_to_string((plenum_gcode_tool_length)i)), 0);
+		CHECK_EQ_INT(t, i);
+	}
+	CHECK(plenum_gcode_tool_length_from_string(&t, "long") < 0);
+	plenum_gcode_park pk;
+	for (int i = 0; i < 3; i++) {
+		CHECK_EQ_INT(plenum_gcode_park_from_string(&pk, plenum_gcode_park_to_string((plenum_gcode_park)i)), 0);
+		CHECK_EQ_INT(pk, i);
+	}
+	CHECK(plenum_gcode_park_from_string(&pk, "g28") < 0);
+	plenum_gcode_coolant c;
+	for (int i = 0; i < 4; i++) {
+		CHECK_EQ_INT(plenum_gcode_coolant_from_string(&c, plenum_gcode_coolant_to_string((plenum_gcode_coolant)i)), 0);
+		CHECK_EQ_INT(c, i);
+	}
+	CHECK_EQ_INT(plenum_gcode_coolant_from_string(&c, "M7"), 0);
+	CHECK_EQ_INT(c, PLENUM_GCODE_COOLANT_MIST);
+	CHECK(plenum_gcode_coolant_from_string(&c, "oil") < 0);
 }
 
 static void TEST_feed_parsing(void)
@@ -348,6 +370,25 @@ static void TEST_refusals(void)
 	WITH(spinup, 0);
 	CHECK_EQ_INT(plenum_gcode_plan_make(&p, &d, &o), 0);
 	plenum_gcode_plan_free(&p);
+	WITH(exit_feed, 0);
+	refuse(&d, &o, PLENUM_EINPUT, "breakthrough feed 0 is not a fraction");
+	WITH(exit_feed, 1.5);
+	refuse(&d, &o, PLENUM_EINPUT, "breakthrough feed 1.5 is not a fraction");
+	WITH(spot, 3.2 * MM);
+	refuse(&d, &o, PLENUM_EINPUT, "spot depth 3.200mm is not less than the stock thickness 3.175mm");
+	WITH(spot, 6 * MM);
+	refuse(&d, &o, PLENUM_EINPUT, "spot depth 6.000mm is not between 0 and 5mm");
+	WITH(park_z, NAN);
+	refuse(&d, &o, PLENUM_EINPUT, "the park position is absurd");
+	WITH(park_xy, 1);
+	o.park_x = 6;
+	refuse(&d, &o, PLENUM_EINPUT, "the park position is absurd");
+	WITH(rapid_rate, 0);
+	refuse(&d, &o, PLENUM_EINPUT, "rapid rate 0 mm/min is outside");
+	WITH(peck, -2 * MM);
+	refuse(&d, &o, PLENUM_EINPUT, "peck");
+	WITH(park, (plenum_gcode_park)7);
+	refuse(&d, &o, PLENUM_EINPUT, "unknown tool length, park or coolant");
 
 	o = (plenum_gcode_options)PLENUM_GCODE_OPTIONS_INIT;
 	/* a material without figures needs both speeds */
@@ -403,11 +444,25 @@ static void TEST_linuxcnc_words(void)
 	plenum_design d;
 	small_design(&d);
 	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
+#define PLAIN(o)                                                               \
+	do {                                                                   \
+		(o).tool_length = PLENUM_GCODE_SAME_STICKOUT;                  \
+		(o).peck = 0;                                                  \
+		(o).exit_feed = 1;                                             \
+		(o).coolant = PLENUM_GCODE_COOLANT_NONE;                       \
+	} while (0)
+	PLAIN(o);
 	char *s = program(&d, &o);
 	CHECK(!strncmp(s, "%\n", 2));
 	CHECK(strlen(s) > 3 && !strcmp(s + strlen(s) - 3, "\n%\n"));
 	CHECK_CONTAINS(s, "\nG17 G90 G94 G21\n");
-	CHECK_CONTAINS(s, "\nT40 M6\nG43 H40\nS2232 M3\n");
+	CHECK_CONTAINS(s, "\nT40 M6\nG43 H40\n(MSG, tool 40 in the spindle and Z0 set on the stock top with it? "
+	                  "Cycle start drills, if not, stop, touch off and run the program again)\nM0\nS2232 M3\n");
+	CHECK_CONTAINS(s, "\nM5\nG53 G0 Z0\n(MSG, tool change: load tool 32, drill #32, 2.9464 mm, at the same "
+	                  "stick-out as the first drill, Z0 stays)\nT32 M6\nG43 H32\nS1886 M3\n");
+	CHECK_CONTAINS(s, "(tool changes: 2 in this program, at the park position)");
+	CHECK_CONTAINS(s, "(job extent X -45 to 40, Y -40 to 45 mm: the hole centres)");
+	CHECK_EQ_INT(count(s, "M0\n"), 1);
 	CHECK_CONTAINS(s, "(T40: drill #40, 2.4892 mm = 0.0980 in, 3 holes, depth 4.4218 mm");
 	CHECK_CONTAINS(s, "(T25: drill #25, 3.7973 mm = 0.1495 in, 1 hole,");
 	CHECK_CONTAINS(s, "(dialect linuxcnc, units mm)");
@@ -420,7 +475,9 @@ static void TEST_linuxcnc_words(void)
 	CHECK_EQ_INT(count(s, " M6\n"), 3);
 	CHECK_EQ_INT(count(s, "G83"), 0);
 	CHECK_CONTAINS(s, " R2 F56.7\n");
-	CHECK_CONTAINS(s, "\nM5\nG0 Z25\nM2\n%\n");
+	CHECK_CONTAINS(s, "\nM5\nG53 G0 Z0\nM2\n%\n");
+	/* the start is safe: spindle off and up before the first move sideways */
+	CHECK_CONTAINS(s, "\nG17 G90 G94 G21\nG40 G49 G80\nM5\nG53 G0 Z0\n");
 	/* the T40 holes as cycle lines: positions of holes 2, 5 and 7 */
 	CHECK_CONTAINS(s, "X30 Y0");
 	CHECK_CONTAINS(s, "X-40 Y-40");
@@ -434,6 +491,7 @@ static void TEST_linuxcnc_words(void)
 	free(s);
 	/* inches */
 	o = (plenum_gcode_options)PLENUM_GCODE_OPTIONS_INIT;
+	PLAIN(o);
 	o.units = PLENUM_GCODE_INCH;
 	s = program(&d, &o);
 	CHECK_CONTAINS(s, "\nG17 G90 G94 G20\n");
@@ -443,10 +501,190 @@ static void TEST_linuxcnc_words(void)
 	/* a name that would close a comment or open another is made harmless */
 	snprintf(d.name, sizeof d.name, "evil) M2 (x; %%");
 	o = (plenum_gcode_options)PLENUM_GCODE_OPTIONS_INIT;
+	PLAIN(o);
 	s = program(&d, &o);
 	CHECK_CONTAINS(s, "(plenum " PLENUM_VERSION " gcode: design evil_ M2 _x_ _, 7 holes)");
 	CHECK_EQ_INT(count(s, "M2"), 2);
 	free(s);
+	/* polycarbonate's defaults: pecks of one diameter, M8, half the feed
+	 * from 0.5 mm above the far face (Z-2.675) to the bottom */
+	o = (plenum_gcode_options)PLENUM_GCODE_OPTIONS_INIT;
+	o.tool_length = PLENUM_GCODE_SAME_STICKOUT;
+	s = program(&d, &o);
+	CHECK_CONTAINS(s, "\nG99 G83 X30 Y0 Z-2.675 R2 Q2.4892 F56.7\nG0 Z-2.421\nG1 Z-4.4218 F28.3\nG0 Z5\n");
+	CHECK_EQ_INT(count(s, "G99 G83"), 7);
+	CHECK_EQ_INT(count(s, "\nS2232 M3\nG4 P2\nM8\n"), 1);
+	CHECK_EQ_INT(count(s, "\nM5 M9\n"), 4);
+	CHECK_EQ_INT(count(s, "G80"), 1); /* the G40 G49 G80 line: each hole ends in G1 */
+	CHECK_CONTAINS(s, "(backing board: clamp the sheet flat on a sacrificial board, MDF or plywood, the "
+	                  "drills go 1.6392 mm into it)");
+	free(s);
+	plenum_design_free(&d);
+}
+
+static void TEST_split_programs(void)
+{
+	plenum_design d;
+	small_design(&d);
+	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
+	plenum_gcode_plan p;
+	plenum_buf b = PLENUM_BUF_INIT;
+	/* touch-off per drill: no one program of three drills */
+	CHECK_EQ_INT(plenum_gcode_write(&b, &d, &o, NULL), PLENUM_EINPUT);
+	CHECK_CONTAINS(plenum_error_message(), "3 drills with a touch-off each cannot be one program");
+	CHECK_EQ_INT(b.len, 0);
+	CHECK_EQ_INT(plenum_gcode_plan_make(&p, &d, &o), 0);
+	CHECK_EQ_INT(p.nparts, 3);
+	CHECK_EQ_INT(plenum_gcode_one_program(&p, &o), 0);
+	o.dialect = PLENUM_GCODE_GRBL;
+	CHECK_EQ_INT(plenum_gcode_one_program(&p, &o), 0);
+	o.keep_m6 = 1;
+	CHECK_EQ_INT(plenum_gcode_one_program(&p, &o), 1);
+	o = (plenum_gcode_options)PLENUM_GCODE_OPTIONS_INIT;
+	o.dialect = PLENUM_GCODE_GENERIC;
+	CHECK_EQ_INT(plenum_gcode_one_program(&p, &o), 1);
+	o.no_m6 = 1;
+	CHECK_EQ_INT(plenum_gcode_one_program(&p, &o), 0);
+	o = (plenum_gcode_options)PLENUM_GCODE_OPTIONS_INIT;
+	o.tool_length = PLENUM_GCODE_SAME_STICKOUT;
+	CHECK_EQ_INT(plenum_gcode_one_program(&p, &o), 1);
+	plenum_gcode_plan_free(&p);
+
+	static const char *const starts[] = {"(program 1 of 3: tool 40, drill #40, 2.4892 mm, template holes 1 to 3)",
+	                                     "(program 2 of 3: tool 32, drill #32, 2.9464 mm, template holes 4 to 6)",
+	                                     "(program 3 of 3: tool 25, drill #25, 3.7973 mm, template holes 7 to 7)"};
+	int next_hole = 1;
+	for (int dialect = 0; dialect < 3; dialect++)
+		for (size_t k = 0; k < 3; k++) {
+			o = (plenum_gcode_options)PLENUM_GCODE_OPTIONS_INIT;
+			o.dialect = (plenum_gcode_dialect)dialect;
+			plenum_buf part = PLENUM_BUF_INIT;
+			CHECK_EQ_INT(plenum_gcode_write_part(&part, &d, &o, k, NULL), 0);
+			const char *t = part.data ? part.data : "";
+			if (dialect == PLENUM_GCODE_LINUXCNC)
+				CHECK_CONTAINS(t, starts[k]);
+			CHECK_CONTAINS(t, "Before it runs: load it and set Z0 on the stock top with it");
+			/* one tool, loaded at the start; up before anything else moves */
+			CHECK_EQ_INT(count(t, "\nT"), 1);
+			CHECK_CONTAINS(t, "\nM5 M9\nG53 G0 Z0\n");
+			CHECK(strstr(t, "G53 G0 Z0") < strstr(t, "G0 X"));
+			const char *tail = dialect == PLENUM_GCODE_LINUXCNC ? "\nM5 M9\nG53 G0 Z0\nM2\n%\n"
+			                                                    : "\nM5 M9\nG53 G0 Z0\nM2\n";
+			CHECK(part.len >= strlen(tail) && !strcmp(t + part.len - strlen(tail), tail));
+			CHECK_EQ_INT(count(t, " M6\n"), dialect == PLENUM_GCODE_GRBL ? 0 : 1);
+			CHECK_EQ_INT(count(t, "M0\n"), dialect == PLENUM_GCODE_LINUXCNC ? 1 : 0);
+			/* the holes' template numbers run on from part to part */
+			if (dialect == 0)
+				for (const char *h = t; (h = strstr(h, "hole ")); h++) {
+					int num = 0;
+					if (sscanf(h, "hole %d:", &num) == 1 && h[-1] == '(') {
+						CHECK_EQ_INT(num, next_hole);
+						next_hole++;
+					}
+				}
+			plenum_buf_free(&part);
+		}
+	CHECK_EQ_INT(next_hole, 8);
+	o = (plenum_gcode_options)PLENUM_GCODE_OPTIONS_INIT;
+	CHECK_EQ_INT(plenum_gcode_write_part(&b, &d, &o, 3, NULL), PLENUM_EINPUT);
+	CHECK_EQ_INT(b.len, 0);
+	/* a spot drill pass is a program of its own, first, over every hole */
+	o.spot = 0.5 * MM;
+	CHECK_EQ_INT(plenum_gcode_plan_make(&p, &d, &o), 0);
+	CHECK_EQ_INT(p.nparts, 4);
+	CHECK_EQ_INT(p.tools[0].number, PLENUM_GCODE_SPOT_TOOL);
+	CHECK_EQ_INT(p.tools[0].count, 7);
+	CHECK_NEAR(p.tools[0].depth, 0.5 * MM, 1e-15);
+	plenum_gcode_plan_free(&p);
+	CHECK_EQ_INT(plenum_gcode_write_part(&b, &d, &o, 0, NULL), 0);
+	CHECK_EQ_INT(count(b.data, "G98 G81 "), 1);
+	CHECK_EQ_INT(count(b.data, "\nX"), 6);
+	CHECK_CONTAINS(b.data, " Z-0.5 R2 F");
+	plenum_buf_free(&b);
+	plenum_design_free(&d);
+}
+
+/* The template numbers its holes by plenum_gcode_drill_order from the
+ * sheet centre (src/render.c); every program drills in that order. */
+static void TEST_order_independent_of_origin(void)
+{
+	plenum_design d;
+	small_design(&d);
+	size_t want[7];
+	CHECK_EQ_INT(plenum_gcode_drill_order(want, &d, 0.0, 0.0), 0);
+	for (int origin = 0; origin < 3; origin++) {
+		plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
+		o.origin = (plenum_gcode_origin)origin;
+		o.origin_x = 0.04;
+		o.origin_y = -0.03;
+		plenum_gcode_plan p;
+		CHECK_EQ_INT(plenum_gcode_plan_make(&p, &d, &o), 0);
+		CHECK_EQ_INT(p.nholes, 7);
+		for (size_t k = 0; k < 7; k++)
+			CHECK_MSG(p.order[k] == want[k], "origin %d: place %zu drills hole %zu, not %zu", origin, k,
+			          p.order[k], want[k]);
+		plenum_gcode_plan_free(&p);
+	}
+	plenum_design_free(&d);
+}
+
+static void TEST_tool_table(void)
+{
+	plenum_design d;
+	small_design(&d);
+	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
+	plenum_gcode_plan p;
+	plenum_buf b = PLENUM_BUF_INIT;
+	CHECK_EQ_INT(plenum_gcode_plan_make(&p, &d, &o), 0);
+	CHECK_EQ_INT(plenum_gcode_tool_table(&b, &p, &o), 0);
+	CHECK_CONTAINS(b.data, "\nT40 P40 Z0 D2.4892 ;drill #40 0.0980 in 2.4892 mm\n"
+	                       "T32 P32 Z0 D2.9464 ;drill #32 0.1160 in 2.9464 mm\n"
+	                       "T25 P25 Z0 D3.7973 ;drill #25 0.1495 in 3.7973 mm\n");
+	CHECK_EQ_INT(count(b.data, "\nT"), 3);
+	plenum_buf_free(&b);
+	o.units = PLENUM_GCODE_INCH;
+	CHECK_EQ_INT(plenum_gcode_tool_table(&b, &p, &o), 0);
+	CHECK_CONTAINS(b.data, "\nT40 P40 Z0 D0.098 ;drill #40");
+	CHECK_CONTAINS(b.data, ";diameters in in, the program's units");
+	plenum_buf_free(&b);
+	plenum_gcode_plan_free(&p);
+	plenum_design_free(&d);
+}
+
+static void count_warning(const char *message, void *payload)
+{
+	char *last = payload;
+	snprintf(last, 512, "%s", message);
+	last[511]++;
+}
+
+static void TEST_speed_warning(void)
+{
+	plenum_design d;
+	small_design(&d);
+	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
+	char last[512] = "";
+	o.warn = count_warning;
+	o.payload = last;
+	o.rpm = 12000;
+	plenum_gcode_plan p;
+	CHECK_EQ_INT(plenum_gcode_plan_make(&p, &d, &o), 0);
+	/* pi x 2.4892 mm x 12000 = 93.84 m/min against 17.46: 5.38 times */
+	CHECK_NEAR(p.speed_ratio_min, M_PI * 2.4892e-3 * 12000 / (M_PI * 0.125 * 0.0254 * 1750), 1e-9);
+	CHECK_NEAR(p.speed_ratio_max, M_PI * 3.7973e-3 * 12000 / (M_PI * 0.125 * 0.0254 * 1750), 1e-9);
+	CHECK_CONTAINS(last, "at 12000 rev/min drills #40-#25 (2.49-3.80 mm) cut at 93.8-143.2 m/min");
+	CHECK_CONTAINS(last, "5.4-8.2 times the 17.46 m/min of polycarbonate");
+	plenum_gcode_plan_free(&p);
+	last[0] = '\0';
+	o.rpm = 2000;
+	CHECK_EQ_INT(plenum_gcode_plan_make(&p, &d, &o), 0);
+	CHECK_STR(last, "");
+	plenum_gcode_plan_free(&p);
+	/* too slow warns too: 500 rev/min is a quarter of polycarbonate's speed */
+	o.rpm = 500;
+	CHECK_EQ_INT(plenum_gcode_plan_make(&p, &d, &o), 0);
+	CHECK_CONTAINS(last, "the drill rubs instead of cutting");
+	plenum_gcode_plan_free(&p);
 	plenum_design_free(&d);
 }
 
@@ -545,6 +783,7 @@ static void TEST_expanded_dialects(void)
 	plenum_design d;
 	small_design(&d);
 	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
+	PLAIN(o);
 	o.dialect = PLENUM_GCODE_GRBL;
 	char *s = program(&d, &o);
 	CHECK_EQ_INT(count(s, "G81"), 0);
@@ -553,10 +792,11 @@ static void TEST_expanded_dialects(void)
 	CHECK_EQ_INT(count(s, "%"), 0);
 	CHECK_EQ_INT(count(s, "("), 0);
 	CHECK_EQ_INT(count(s, "G43"), 0);
-	CHECK_EQ_INT(count(s, "\nM0 ; load drill #"), 3);
-	/* with no G43 the operator must touch off every drill anew */
-	CHECK_CONTAINS(s, "\nM5\nG0 Z25\nT32\nM0 ; load drill #32, 2.9464 mm, tool 32, "
-	                  "set Z0 on the stock top, then resume\n");
+	CHECK_EQ_INT(count(s, "\nM0 ; load drill tool"), 2);
+	/* the same stick-out: a pause to swap the drill, Z0 stays */
+	CHECK_CONTAINS(s, "\nM5\nG53 G0 Z0\n; tool change: load tool 32, drill #32, 2.9464 mm, at the same "
+	                  "stick-out as the first drill, Z0 stays\nT32\nM0 ; load drill tool 32, drill #32, "
+	                  "2.9464 mm, at the same stick-out as the first drill, then resume\n");
 	CHECK(!strncmp(s, "; plenum", 8));
 	CHECK_EQ_INT(count(s, "G1 Z"), 7);
 	free(s);
@@ -576,7 +816,23 @@ static void TEST_expanded_dialects(void)
 	CHECK(count(s, "G1 Z") > 7 * 6);
 	free(s);
 
+	/* the defaults: pecks and the slow breakthrough, every plunge once */
 	o = (plenum_gcode_options)PLENUM_GCODE_OPTIONS_INIT;
+	o.dialect = PLENUM_GCODE_GRBL;
+	o.tool_length = PLENUM_GCODE_SAME_STICKOUT;
+	check_plunges(&d, &o, 0, 0, 1e-3);
+	o.keep_m6 = 1;
+	o.tool_length = PLENUM_GCODE_TOUCH_OFF;
+	s = program(&d, &o);
+	CHECK_EQ_INT(count(s, " M6\n"), 3);
+	CHECK_EQ_INT(count(s, "M0"), 0);
+	CHECK_CONTAINS(s, "\n; tool change: load tool 32, drill #32, 2.9464 mm, and set Z0 on the stock top "
+	                  "with it\nT32 M6\n");
+	free(s);
+
+	o = (plenum_gcode_options)PLENUM_GCODE_OPTIONS_INIT;
+	PLAIN(o);
+	o.tool_length = PLENUM_GCODE_TOUCH_OFF;
 	o.dialect = PLENUM_GCODE_GENERIC;
 	s = program(&d, &o);
 	CHECK_EQ_INT(count(s, "G81"), 0);
@@ -587,10 +843,11 @@ static void TEST_expanded_dialects(void)
 	free(s);
 	check_plunges(&d, &o, 0, 0, 1e-3);
 	o.no_m6 = 1;
+	o.tool_length = PLENUM_GCODE_SAME_STICKOUT;
 	s = program(&d, &o);
 	CHECK_EQ_INT(count(s, "M6"), 0);
-	CHECK_EQ_INT(count(s, "\nM0 (load drill #"), 3);
-	CHECK_EQ_INT(count(s, ", set Z0 on the stock top, then resume)\n"), 3);
+	CHECK_EQ_INT(count(s, "\nM0 (load drill tool"), 2);
+	CHECK_EQ_INT(count(s, ", at the same stick-out as the first drill, then resume)\n"), 2);
 	free(s);
 	check_plunges(&d, &o, 0, 0, 1e-3);
 	plenum_design_free(&d);
@@ -608,6 +865,7 @@ static void TEST_deterministic_and_random_designs(void)
 		CHECK_EQ_INT(placed, 20);
 		plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
 		o.dialect = (plenum_gcode_dialect)(k % 3);
+		o.tool_length = PLENUM_GCODE_SAME_STICKOUT;
 		plenum_buf a = PLENUM_BUF_INIT, b = PLENUM_BUF_INIT;
 		plenum_gcode_plan p;
 		CHECK_EQ_INT(plenum_gcode_write(&a, &d, &o, &p), 0);
@@ -636,6 +894,10 @@ int main(void)
 	RUN(TEST_refusals);
 	RUN(TEST_linuxcnc_words);
 	RUN(TEST_expanded_dialects);
+	RUN(TEST_split_programs);
+	RUN(TEST_order_independent_of_origin);
+	RUN(TEST_tool_table);
+	RUN(TEST_speed_warning);
 	RUN(TEST_deterministic_and_random_designs);
 	return HARNESS_END();
 }
