@@ -1267,9 +1267,13 @@ static void header(writer *w, const plenum_design *d, size_t t0, size_t t1, int 
 	commentf(w, "plenum %s gcode: design %.100s, %zu holes", PLENUM_VERSION, d->name, d->nholes);
 	if (split) {
 		const plenum_gcode_tool *t = &p->tools[t0];
-		commentf(w, "program %zu of %zu: tool %d, %s, template holes %zu to %zu", t0 + 1,
-		         p->nparts, t->number, tool_name(name, sizeof name, t), t->first + 1,
-		         t->first + t->count);
+		if (t->count == 1)
+			commentf(w, "program %zu of %zu: tool %d, %s, template hole %zu", t0 + 1, p->nparts,
+			         t->number, tool_name(name, sizeof name, t), t->first + 1);
+		else
+			commentf(w, "program %zu of %zu: tool %d, %s, template holes %zu to %zu", t0 + 1,
+			         p->nparts, t->number, tool_name(name, sizeof name, t), t->first + 1,
+			         t->first + t->count);
 	}
 	commentf(w, "dialect %s, units %s", plenum_gcode_dialect_to_string(o->dialect), u);
 	if (o->origin == PLENUM_GCODE_ORIGIN_POINT)

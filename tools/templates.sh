@@ -18,10 +18,12 @@ for d in "$designs"/*.xml; do
 	"$plenum" template "$d" -o "$out/$name.svg"
 done
 
-# --- G-code: templates/NAME.ngc, the LinuxCNC program (mm, origin at the
-# sheet centre) for each design; `plenum gcode --help` for other dialects.
+# --- G-code: templates/NAME-K-TN.ngc, the LinuxCNC programs (mm, origin at
+# the sheet centre, one per drill) and templates/NAME.tbl, their tool table,
+# for each design; `plenum gcode --help` for other dialects.
 for d in "$designs"/*.xml; do
 	[ -f "$d" ] || continue
 	name=$(basename "$d" .xml)
-	"$plenum" gcode "$d" -o "$out/$name.ngc"
+	rm -f "$out/$name.ngc" "$out/$name"-[0-9]*-T*.ngc
+	"$plenum" gcode "$d" -o "$out/$name.ngc" --tool-table "$out/$name.tbl"
 done

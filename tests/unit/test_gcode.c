@@ -552,7 +552,7 @@ static void TEST_split_programs(void)
 
 	static const char *const starts[] = {"(program 1 of 3: tool 40, drill #40, 2.4892 mm, template holes 1 to 3)",
 	                                     "(program 2 of 3: tool 32, drill #32, 2.9464 mm, template holes 4 to 6)",
-	                                     "(program 3 of 3: tool 25, drill #25, 3.7973 mm, template holes 7 to 7)"};
+	                                     "(program 3 of 3: tool 25, drill #25, 3.7973 mm, template hole 7)"};
 	int next_hole = 1;
 	for (int dialect = 0; dialect < 3; dialect++)
 		for (size_t k = 0; k < 3; k++) {
