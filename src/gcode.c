@@ -1135,19 +1135,28 @@ static void load_tool(writer *w, const plenum_gcode_tool *t, int split, int firs
 	}
 }
 
-/* One hole: the same cut in every dialect (LinuxCNC's G81/G83 with G98,
- * expanded into moves elsewhere): rapid over the hole and down to the R
- * plane, feed in pecks measured from R down to `fast`, and, when the drill
- * breaks through the far face below that, back to R, down again and on at
- * the slower breakthrough feed; then up to the safe height. */
+/* Whether tool t finishes its holes at the slower breakthrough feed, and
+ * *fast, the depth (negative Z) down to which it cuts at its own feed: a
+ * drill that goes through a sheet thicker than the lead slows from the
+ * lead above the far face, before its point breaks through. */
+static int exit_zone(const writer *w, const plenum_gcode_tool *t, double *fast)
+{
+	double lead = w->o->exit_lead, thick = w->p->thickness;
+	int slow = t->drill && t->exit_feed < t->feed && t->depth > thick && thick > lead;
+	*fast = slow ? -(thick - lead) : -t->depth;
+	return slow;
+}
+
+/* One hole: the same cut in every dialect (LinuxCNC's G81/G83, expanded
+ * into moves elsewhere): rapid over the hole and down to the R plane, feed
+ * in pecks measured from R down to `fast`; when the drill breaks through
+ * below that, back to R (G99), down to just above the cut and on at the
+ * slower breakthrough feed; then up to the safe height (G98). */
 static void hole_moves(writer *w, const plenum_gcode_tool *t, double x, double y, int first)
 {
 	const plenum_gcode_options *o = w->o;
-	double bottom = -t->depth, fast = bottom;
-	int exit_zone = t->drill && t->exit_feed < t->feed && t->depth > w->p->thickness &&
-	                w->p->thickness > o->exit_lead;
-	if (exit_zone)
-		fast = -(w->p->thickness - o->exit_lead);
+	double bottom = -t->depth, fast;
+	int slow = exit_zone(w, t, &fast);
 	rapid_xy(w, x, y);
 	if (first || !w->z_known)
 		rapid_z(w, o->safe_z);
@@ -1160,7 +1169,7 @@ static void hole_moves(writer *w, const plenum_gcode_tool *t, double x, double y
 		}
 	}
 	feed_z(w, fast, t->feed);
-	if (exit_zone) {
+	if (slow) {
 		rapid_z(w, o->retract_z);
 		rapid_z(w, fast + PLENUM_GCODE_PECK_CLEARANCE);
 		feed_z(w, bottom, t->exit_feed);
@@ -1174,9 +1183,8 @@ static void drill_tool(writer *w, const plenum_design *d, const plenum_gcode_too
 	const plenum_gcode_options *o = w->o;
 	const plenum_gcode_plan *p = w->p;
 	int lcnc = o->dialect == PLENUM_GCODE_LINUXCNC;
-	double exit_fast = -(p->thickness - o->exit_lead);
-	int exit_zone = t->drill && t->exit_feed < t->feed && t->depth > p->thickness &&
-	                p->thickness > o->exit_lead;
+	double fast;
+	int slow = exit_zone(w, t, &fast);
 	char bx[48], by[48], bz[48], br[48], bq[48], bf[48], bs[48];
 	for (size_t k = 0; k < t->count; k++) {
 		size_t idx = p->order[t->first + k];
@@ -1200,9 +1208,9 @@ static void drill_tool(writer *w, const plenum_design *d, const plenum_gcode_too
 		len_txt(w, by, sizeof by, y);
 		len_txt(w, br, sizeof br, o->retract_z);
 		feed_txt(w, bf, sizeof bf, t->feed);
-		len_txt(w, bz, sizeof bz, exit_zone ? exit_fast : -t->depth);
-		const char *retract = exit_zone ? "G99" : "G98";
-		if (!exit_zone && k > 0) {
+		len_txt(w, bz, sizeof bz, fast);
+		const char *retract = slow ? "G99" : "G98";
+		if (!slow && k > 0) {
 			emit(w, "X%s Y%s", bx, by);
 			continue;
 		}
@@ -1211,14 +1219,14 @@ static void drill_tool(writer *w, const plenum_design *d, const plenum_gcode_too
 			     len_txt(w, bq, sizeof bq, t->peck), bf);
 		else
 			emit(w, "%s G81 X%s Y%s Z%s R%s F%s", retract, bx, by, bz, br, bf);
-		if (exit_zone) {
-			emit(w, "G0 Z%s", len_txt(w, bz, sizeof bz, exit_fast + PLENUM_GCODE_PECK_CLEARANCE));
+		if (slow) {
+			emit(w, "G0 Z%s", len_txt(w, bz, sizeof bz, fast + PLENUM_GCODE_PECK_CLEARANCE));
 			emit(w, "G1 Z%s F%s", len_txt(w, bz, sizeof bz, -t->depth),
 			     feed_txt(w, bs, sizeof bs, t->exit_feed));
 			emit(w, "G0 Z%s", len_txt(w, bz, sizeof bz, o->safe_z));
 		}
 	}
-	if (lcnc && !exit_zone)
+	if (lcnc && !slow)
 		emit(w, "G80");
 }
 
