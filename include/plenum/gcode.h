@@ -262,6 +262,8 @@ int plenum_gcode_tool_table(plenum_buf *out, const plenum_gcode_plan *plan,
  * (one tool per drill, smallest diameter first; within a tool nearest
  * neighbour from where the machine is, then 2-opt), starting at
  * (start_x, start_y) of the design frame, for any design, valid or not.
+ * From (0, 0), the sheet centre, it is the order of every program
+ * whatever its origin, and the numbering of the template.
  * order receives d->nholes hole indices. */
 int plenum_gcode_drill_order(size_t *order, const plenum_design *d, double start_x,
                              double start_y);
