@@ -382,15 +382,23 @@ int cmd_gcode(int argc, char **argv)
 		rc = CLI_FAIL;
 		goto done;
 	}
-	/* everything is made before the first file is written */
-	for (size_t k = 0; k < nprogs; k++)
-		if (plenum_write_file_atomic(names[k], progs[k].data, progs[k].len) < 0) {
-			cli_lib_error();
-			rc = CLI_FAIL;
-			goto done;
-		}
-	if (table_path && plenum_write_file_atomic(table_path, table.data, table.len) < 0) {
+	/* everything is made before the first file is written, and a job is
+	 * written whole or not at all: programs written before a failure are
+	 * removed again, so that no one runs half a job */
+	size_t written = 0;
+	while (written < nprogs &&
+	       plenum_write_file_atomic(names[written], progs[written].data, progs[written].len) == 0)
+		written++;
+	if (written == nprogs && table_path &&
+	    plenum_write_file_atomic(table_path, table.data, table.len) < 0)
+		written = nprogs + 1;
+	if (written != nprogs) {
 		cli_lib_error();
+		for (size_t k = 0; k < written && k < nprogs; k++)
+			remove(names[k]);
+		if (written > 0)
+			cli_error("removed the %zu programs of this job already written",
+			          written < nprogs ? written : nprogs);
 		rc = CLI_FAIL;
 		goto done;
 	}

@@ -600,6 +600,20 @@ refuse spot-too-deep "spot depth 3.500mm is not less than the stock thickness 3.
 refuse park-absurd "the park position is absurd" "$D" --park-z 10m
 refuse rapid-slow "--rapid-rate 0.1mm/min is outside the sane range" "$D" --rapid-rate 0.1mm/min
 
+begin "gcode/refuse-half-a-job"
+# the third program cannot be written: the job is written whole or not at all
+mkdir -p "$T/half/p-3-T32.ngc"
+run gcode "$ROOT/designs/small.xml" -o "$T/half/p.ngc" --tool-table "$T/half/tool.tbl"
+expect_status 1
+expect_err "removed the 2 programs of this job already written"
+[ "$(ls "$T/half")" = "p-3-T32.ngc" ] || fail "a failed job left $(ls "$T/half" | tr '\n' ' ')"
+mkdir -p "$T/half2/tool.tbl"
+run gcode "$ROOT/designs/small.xml" -o "$T/half2/p.ngc" --tool-table "$T/half2/tool.tbl"
+expect_status 1
+[ "$(ls "$T/half2")" = "tool.tbl" ] || fail "a job whose tool table failed left $(ls "$T/half2" | tr '\n' ' ')"
+expect_no_crash
+end
+
 sed 's|<hole id="5" x="[^"]*" y="[^"]*"|<hole id="5" x="5in" y="0in"|' "$ROOT/designs/small.xml" > "$T/outside.xml"
 refuse hole-outside-sheet "hole 5 at (127.000mm, 0.000mm) with drill #25 lies outside the 228.600mm x 228.600mm sheet" "$T/outside.xml"
 sed 's|<hole id="5" x="[^"]*" y="[^"]*"|<hole id="5" x="0.1in" y="0in"|' "$ROOT/designs/small.xml" > "$T/close.xml"
