@@ -1321,8 +1321,8 @@ static void header(writer *w, const plenum_design *d, size_t t0, size_t t1, int 
 			         len_txt(w, a, sizeof a, o->park_z), len_txt(w, b, sizeof b, o->park_x),
 			         len_txt(w, c, sizeof c, o->park_y));
 		else
-			commentf(w, "park: G53 Z%s, machine coordinates, the top of Z travel once homed: home "
-			         "the machine first", len_txt(w, a, sizeof a, o->park_z));
+			commentf(w, "park: G53 Z%s, machine coordinates, near the top of Z travel once homed: "
+			         "home the machine first", len_txt(w, a, sizeof a, o->park_z));
 		break;
 	case PLENUM_GCODE_PARK_G30:
 		comment(w, "park: the G30 position, stored beforehand with G30.1; Z rises first");

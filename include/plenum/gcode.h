@@ -146,7 +146,8 @@ typedef struct {
 	int keep_m6;          /* 1: grbl writes T M6 for a sender that handles it (bCNC, CNCjs, grblHAL) */
 	plenum_gcode_tool_length tool_length; /* PLENUM_GCODE_TOUCH_OFF */
 	plenum_gcode_park park;       /* PLENUM_GCODE_PARK_G53 */
-	double park_z;        /* m, machine Z of PARK_G53, 0 (the top of travel of a homed machine) */
+	double park_z;        /* m, machine Z of PARK_G53, -2 mm: just below the top of travel of a
+	                       * homed machine, clear of the switch where GRBL puts Z0 */
 	int park_xy;          /* 1: PARK_G53 also moves to park_x, park_y (machine) */
 	double park_x, park_y; /* m, machine coordinates */
 	plenum_gcode_coolant coolant; /* PLENUM_GCODE_COOLANT_AUTO */
@@ -166,7 +167,7 @@ typedef struct {
 	 .material = PLENUM_GCODE_MATERIAL_AUTO, .rpm = 0.0, .feed = 0.0,        \
 	 .spinup = 2.0, .no_m6 = 0, .keep_m6 = 0,                               \
 	 .tool_length = PLENUM_GCODE_TOUCH_OFF, .park = PLENUM_GCODE_PARK_G53,   \
-	 .park_z = 0.0, .park_xy = 0, .park_x = 0.0, .park_y = 0.0,             \
+	 .park_z = -0.002, .park_xy = 0, .park_x = 0.0, .park_y = 0.0,             \
 	 .coolant = PLENUM_GCODE_COOLANT_AUTO, .exit_feed = 0.5,                \
 	 .exit_lead = 0.0005, .spot = 0.0, .rapid_rate = 1.0 / 60.0,            \
 	 .warn = NULL, .payload = NULL}

@@ -22,9 +22,10 @@ have_rs274=0
 have_toolpath=0
 command -v node >/dev/null 2>&1 && [ -f "$ROOT/build/tools/node/node_modules/gcode-toolpath/package.json" ] \
 	&& have_toolpath=1
-# the machine of machine.var: work Z0 is 60 mm below machine Z0, so G53 Z0
-# is Z60 in work coordinates, and the G30 position is work X250 Y180 Z59
-PARK_Z=60
+# the machine of machine.var: work Z0 is 60 mm below machine Z0, so the
+# default park, G53 Z-2, is Z58 in work coordinates, and the G30 position is
+# work X250 Y180 Z59
+PARK_Z=58
 
 # thickness_mm DESIGN: the sheet thickness the design states, in mm.
 thickness_mm() {
@@ -114,9 +115,9 @@ parts() {
 	ls "$stem"-*-T*."$ext" 2> /dev/null | sort
 }
 
-# starts_and_ends_parked MOVES ZPARK [X0 Y0]: the first move rises straight
-# up to the park height from where the machine is (rs274: machine zero,
-# work 300,200; gcode-toolpath: work 0,0), before any sideways move, and the
+# starts_and_ends_parked MOVES ZPARK [X0 Y0]: the first move goes in Z alone
+# to the park height from where the machine is (rs274: machine zero, work
+# 300,200,60; gcode-toolpath: work 0,0,0), before any sideways move, and the
 # last move ends at the park height.
 starts_and_ends_parked() {
 	awk -v zp="$2" -v x0="${3:-0}" -v y0="${4:-0}" 'function abs(v) { return v < 0 ? -v : v }
@@ -358,7 +359,7 @@ for text in "(plenum " "gcode: design default, 20 holes)" "(dialect linuxcnc, un
 	"(origin X0 Y0 at the sheet centre, Z0 on the stock top)" "stock thickness 3.175 mm" \
 	"(T40: drill #40, 2.4892 mm = 0.0980 in, 3 holes, depth 4.4218 mm" \
 	"(T27: drill #27, 3.6576 mm = 0.1440 in, 5 holes" "(T25: drill #25, 3.7973 mm = 0.1495 in, 1 hole," \
-	"(tool lengths: the same stick-out for every drill" "(park: G53 Z0, machine coordinates" \
+	"(tool lengths: the same stick-out for every drill" "(park: G53 Z-2, machine coordinates" \
 	"(tool changes: 10 in this program"; do
 	grep -qF -- "$text" "$T/h.ngc" || fail "header lacks '$text'"
 done
@@ -440,9 +441,9 @@ expect_no_file "$T/grbl/g.nc"
 for p in $(parts "$T/grbl/g.nc"); do
 	# runnable as written: no words GRBL rejects, no pause
 	grep -nE 'G8[0-9]|M6|G43|M0|%|\(' "$p" > "$T/bad" && fail "$(basename "$p"): $(head -c 200 "$T/bad")"
-	sed -n '/^G17/,$p' "$p" | grep -v '^;' | sed -n 2,3p | tr '\n' ' ' | grep -q '^M5 M9 G53 G0 Z0 $' \
-		|| fail "$(basename "$p"): does not start with M5 M9 and G53 G0 Z0"
-	tail -n 3 "$p" | tr '\n' ' ' | grep -q '^M5 M9 G53 G0 Z0 M2 $' || fail "$(basename "$p"): does not end parked"
+	sed -n '/^G17/,$p' "$p" | grep -v '^;' | sed -n 2,3p | tr '\n' ' ' | grep -q '^M5 M9 G53 G0 Z-2 $' \
+		|| fail "$(basename "$p"): does not start with M5 M9 and G53 G0 Z-2"
+	tail -n 3 "$p" | tr '\n' ' ' | grep -q '^M5 M9 G53 G0 Z-2 M2 $' || fail "$(basename "$p"): does not end parked"
 	grep -q '^; this program: tool [0-9]*, drill #[0-9]*, [0-9.]* mm. Before it runs: load it and set Z0 on the stock top with it$' "$p" \
 		|| fail "$(basename "$p"): does not say which drill to load and how to set Z0"
 	if toolpath_moves "$p" "$T/part.moves"; then
@@ -471,7 +472,7 @@ expect_status 0
 grep -nE 'G8[0-9]|M6|G43|%|\(' "$T/grbl-one.nc" > "$T/bad" && fail "$(head -c 200 "$T/bad")"
 [ "$(grep -c '^M0 ; load drill tool [0-9]*, drill #[0-9]*, .* at the same stick-out as the first drill, then resume$' "$T/grbl-one.nc")" -eq 10 ] \
 	|| fail "expected an M0 at each of the 10 tool changes"
-grep -B4 '^T36$' "$T/grbl-one.nc" | tr '\n' ' ' | grep -q 'M5 M9 G53 G0 Z0 ' || fail "no M5, M9 and rise before a tool change"
+grep -B4 '^T36$' "$T/grbl-one.nc" | tr '\n' ' ' | grep -q 'M5 M9 G53 G0 Z-2 ' || fail "no M5, M9 and rise before a tool change"
 toolpath_moves "$T/grbl-one.nc" "$T/grbl-one.moves" && plunges "$T/d.holes" "$T/grbl-one.moves" 0.001 2
 end
 

@@ -458,7 +458,7 @@ static void TEST_linuxcnc_words(void)
 	CHECK_CONTAINS(s, "\nG17 G90 G94 G21\n");
 	CHECK_CONTAINS(s, "\nT40 M6\nG43 H40\n(MSG, tool 40 in the spindle and Z0 set on the stock top with it? "
 	                  "Cycle start drills, if not, stop, touch off and run the program again)\nM0\nS2232 M3\n");
-	CHECK_CONTAINS(s, "\nM5\nG53 G0 Z0\n(MSG, tool change: load tool 32, drill #32, 2.9464 mm, at the same "
+	CHECK_CONTAINS(s, "\nM5\nG53 G0 Z-2\n(MSG, tool change: load tool 32, drill #32, 2.9464 mm, at the same "
 	                  "stick-out as the first drill, Z0 stays)\nT32 M6\nG43 H32\nS1886 M3\n");
 	CHECK_CONTAINS(s, "(tool changes: 2 in this program, at the park position)");
 	CHECK_CONTAINS(s, "(job extent X -45 to 40, Y -40 to 45 mm: the hole centres)");
@@ -475,9 +475,9 @@ static void TEST_linuxcnc_words(void)
 	CHECK_EQ_INT(count(s, " M6\n"), 3);
 	CHECK_EQ_INT(count(s, "G83"), 0);
 	CHECK_CONTAINS(s, " R2 F56.7\n");
-	CHECK_CONTAINS(s, "\nM5\nG53 G0 Z0\nM2\n%\n");
+	CHECK_CONTAINS(s, "\nM5\nG53 G0 Z-2\nM2\n%\n");
 	/* the start is safe: spindle off and up before the first move sideways */
-	CHECK_CONTAINS(s, "\nG17 G90 G94 G21\nG40 G49 G80\nM5\nG53 G0 Z0\n");
+	CHECK_CONTAINS(s, "\nG17 G90 G94 G21\nG40 G49 G80\nM5\nG53 G0 Z-2\n");
 	/* the T40 holes as cycle lines: positions of holes 2, 5 and 7 */
 	CHECK_CONTAINS(s, "X30 Y0");
 	CHECK_CONTAINS(s, "X-40 Y-40");
@@ -566,10 +566,10 @@ static void TEST_split_programs(void)
 			CHECK_CONTAINS(t, "Before it runs: load it and set Z0 on the stock top with it");
 			/* one tool, loaded at the start; up before anything else moves */
 			CHECK_EQ_INT(count(t, "\nT"), 1);
-			CHECK_CONTAINS(t, "\nM5 M9\nG53 G0 Z0\n");
-			CHECK(strstr(t, "G53 G0 Z0") < strstr(t, "G0 X"));
-			const char *tail = dialect == PLENUM_GCODE_LINUXCNC ? "\nM5 M9\nG53 G0 Z0\nM2\n%\n"
-			                                                    : "\nM5 M9\nG53 G0 Z0\nM2\n";
+			CHECK_CONTAINS(t, "\nM5 M9\nG53 G0 Z-2\n");
+			CHECK(strstr(t, "G53 G0 Z-2") < strstr(t, "G0 X"));
+			const char *tail = dialect == PLENUM_GCODE_LINUXCNC ? "\nM5 M9\nG53 G0 Z-2\nM2\n%\n"
+			                                                    : "\nM5 M9\nG53 G0 Z-2\nM2\n";
 			CHECK(part.len >= strlen(tail) && !strcmp(t + part.len - strlen(tail), tail));
 			CHECK_EQ_INT(count(t, " M6\n"), dialect == PLENUM_GCODE_GRBL ? 0 : 1);
 			CHECK_EQ_INT(count(t, "M0\n"), dialect == PLENUM_GCODE_LINUXCNC ? 1 : 0);
@@ -794,7 +794,7 @@ static void TEST_expanded_dialects(void)
 	CHECK_EQ_INT(count(s, "G43"), 0);
 	CHECK_EQ_INT(count(s, "\nM0 ; load drill tool"), 2);
 	/* the same stick-out: a pause to swap the drill, Z0 stays */
-	CHECK_CONTAINS(s, "\nM5\nG53 G0 Z0\n; tool change: load tool 32, drill #32, 2.9464 mm, at the same "
+	CHECK_CONTAINS(s, "\nM5\nG53 G0 Z-2\n; tool change: load tool 32, drill #32, 2.9464 mm, at the same "
 	                  "stick-out as the first drill, Z0 stays\nT32\nM0 ; load drill tool 32, drill #32, "
 	                  "2.9464 mm, at the same stick-out as the first drill, then resume\n");
 	CHECK(!strncmp(s, "; plenum", 8));
