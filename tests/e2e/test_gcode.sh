@@ -546,6 +546,24 @@ sed -n '/^T40 M6$/,/^T37 M6$/p' "$T/depth.ngc" | grep -q '^S2558 M3$' || fail "T
 grep -q 'G81 .* F255.8$' "$T/depth.ngc" || fail "the #40 feed is not 255.8 mm/min"
 end
 
+begin "gcode/split-choices"
+# --split with drills at one stick-out: a program each, Z0 kept after the first
+mkdir -p "$T/same"
+run gcode "$D" --split --tool-length same -o "$T/same/s.ngc"
+expect_status 0
+[ "$(parts "$T/same/s.ngc" | wc -l)" -eq 11 ] || fail "--split: expected 11 programs"
+grep -q '^(MSG, this program: tool 37, drill #37, 2.6416 mm. Before it runs: load it at the same stick-out as the first drill, Z0 stays)$' \
+	"$T/same/s-02-T37.ngc" || fail "--split --tool-length same: program 2 does not keep Z0"
+# a design of one drill is one program under the name -o gives
+sed 's/ drill="#[0-9]*"/ drill="#40"/' "$ROOT/designs/small.xml" > "$T/one-drill.xml"
+mkdir -p "$T/onedrill"
+run gcode "$T/one-drill.xml" -o "$T/onedrill/o.ngc"
+expect_status 0
+[ "$(ls "$T/onedrill")" = "o.ngc" ] || fail "one drill: wrote $(ls "$T/onedrill" | tr '\n' ' ')"
+grep -q '^(tool changes: 0 in this program' "$T/onedrill/o.ngc" || fail "one drill: the header counts tool changes"
+rs274_moves "$T/onedrill/o.ngc" "$T/onedrill.moves" && starts_and_ends_parked "$T/onedrill.moves" $PARK_Z 300 200
+end
+
 begin "gcode/stdout"
 run gcode "$ROOT/designs/small.xml" --dialect grbl --tool-length same -o -
 expect_status 0
