@@ -1300,7 +1300,7 @@ static void header(writer *w, const plenum_design *d, size_t t0, size_t t1, int 
 	         len_txt(w, e, sizeof e, p->max_y), u);
 	comment(w, "hole numbers are the template's: the drilling order is the same for every origin");
 	double below = 0;
-	for (size_t t = 0; t < p->ntools; t++)
+	for (size_t t = t0; t < t1; t++)
 		below = fmax(below, p->tools[t].depth - p->thickness);
 	if (below > 0)
 		commentf(w, "backing board: clamp the sheet flat on a sacrificial board, MDF or plywood, "
@@ -1376,8 +1376,8 @@ static void header(writer *w, const plenum_design *d, size_t t0, size_t t1, int 
 		         len_txt(w, b, sizeof b, tl->depth), u, tl->rpm, feed_txt(w, c, sizeof c, tl->feed), u);
 	}
 	double saved = p->design_length > 0 ? 100.0 * (1 - p->path_length / p->design_length) : 0;
-	commentf(w, "rapid path %s %s, design order %s %s, %.1f percent shorter",
-	         num(a, sizeof a, p->path_length * w->scale, 2), u,
+	commentf(w, "rapid path %s%s %s, design order %s %s, %.1f percent shorter",
+	         split ? "of the whole job " : "", num(a, sizeof a, p->path_length * w->scale, 2), u,
 	         num(b, sizeof b, p->design_length * w->scale, 2), u, saved);
 	char tt[32], tf[32], tr[32], td[32];
 	duration(tt, sizeof tt, timed->t_feed + timed->t_rapid + timed->t_dwell);

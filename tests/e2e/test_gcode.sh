@@ -171,6 +171,11 @@ for design in "$ROOT"/designs/*.xml; do
 				|| fail "$(basename "$p"): the message does not say how to set Z0"
 			[ "$(grep -c 'CHANGE_TOOL' "$T/canon.txt")" -eq 1 ] || fail "$(basename "$p"): not one tool change"
 			grep -q "^(tool changes: 0 in this program" "$p" || fail "$(basename "$p"): header lacks 0 tool changes"
+			# the backing board line gives this drill's depth below the sheet: 0.3 d + 0.5 mm
+			awk -v d="$(sed -n 's/^(T[0-9]*: drill #[0-9]*, \([0-9.]*\) mm = .*/\1/p' "$p")" \
+				-v b="$(sed -n 's/^(backing board: .* the drills go \([0-9.]*\) mm into it)$/\1/p' "$p")" \
+				'BEGIN { e = 0.3 * d + 0.5 - b; exit !(b != "" && e < 0.0001 && e > -0.0001) }' \
+				|| fail "$(basename "$p"): the backing board depth is not this drill's"
 		fi
 	done
 	plunges "$T/$name.holes" "$T/$name.allmoves" 0.001 2 "" "$T/$name/tool.tbl"
