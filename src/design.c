@@ -60,8 +60,9 @@ void plenum_design_init(plenum_design *d)
 	d->region.height = 4 * PLENUM_INCH;
 	d->region.radius = 2 * PLENUM_INCH;
 	d->min_spacing = 0.4 * PLENUM_INCH;
-	d->drill_small = 40;
-	d->drill_large = 25;
+	plenum_drill_set_clear(&d->drills);
+	plenum_drill_set_add_range(&d->drills, 40, 25);
+	d->max_drills = 0;
 	d->pendulum.length = 0.445;
 	d->pendulum.mass = 0.009;
 	d->pendulum.cone_radius = 0.019;
@@ -200,7 +201,8 @@ double plenum_design_plenum_pressure(const plenum_design *d)
 void plenum_design_capacity(const plenum_design *d, size_t *upper, size_t *lattice)
 {
 	double s = d->min_spacing;
-	double r = plenum_drill_diameter(d->drill_small) / 2;
+	int small[PLENUM_DRILL_CODE_MAX];
+	double r = plenum_drill_set_by_diameter(&d->drills, small) ? plenum_drill_diameter(small[0]) / 2 : 0;
 	double hx, hy;
 	plenum_region_half_extent(&d->region, &hx, &hy);
 	if (!(s > 0)) {
@@ -331,10 +333,18 @@ static int validate_parameters(const plenum_design *d, plenum_violations *v)
 	if (!isfinite(d->min_spacing) || d->min_spacing < 0)
 		rc |= add_violation(v, PLENUM_VIOLATION_PARAMETER, 0, 0, d->min_spacing,
 		                    "minimum spacing must be zero or more (it is %g mm)", d->min_spacing * mm);
-	if (d->drill_small < PLENUM_DRILL_MIN || d->drill_small > PLENUM_DRILL_MAX ||
-	    d->drill_large < PLENUM_DRILL_MIN || d->drill_large > PLENUM_DRILL_MAX)
+	if (d->drills.count == 0)
 		rc |= add_violation(v, PLENUM_VIOLATION_PARAMETER, 0, 0, 0,
-		                    "drill range #%d-#%d is not within #1-#80", d->drill_small, d->drill_large);
+		                    "the design allows no drill: list the drills holes may take "
+		                    "(drills=\"#40-#25\")");
+	for (size_t i = 0; i < d->drills.count; i++)
+		if (!plenum_drill_is_known(d->drills.code[i]))
+			rc |= add_violation(v, PLENUM_VIOLATION_PARAMETER, 0, 0, d->drills.code[i],
+			                    "the design's drill list holds the unknown drill code %d",
+			                    d->drills.code[i]);
+	if (d->max_drills < 0)
+		rc |= add_violation(v, PLENUM_VIOLATION_PARAMETER, 0, 0, d->max_drills,
+		                    "max-drills must be 1 or more (it is %d)", d->max_drills);
 	rc |= check_positive(v, d->pendulum.length, "pendulum length", "m", 1);
 	rc |= check_positive(v, d->pendulum.mass, "pendulum mass", "kg", 1);
 	rc |= check_positive(v, d->pendulum.cone_radius, "cone radius", "mm", mm);
@@ -372,23 +382,25 @@ static int validate_hole(const plenum_design *d, const plenum_hole *h, plenum_vi
 		return add_violation(v, PLENUM_VIOLATION_OUTSIDE_SHEET, h->id, 0, INFINITY,
 		                     "hole %d has a position that is not a finite number", h->id);
 	double dia = plenum_drill_diameter(h->drill);
+	char list[1024], name[PLENUM_DRILL_NAME_MAX];
+	plenum_drill_name(name, sizeof name, h->drill);
+	int listed = plenum_drill_set_contains(&d->drills, h->drill);
+	if ((dia == 0 || !listed) && plenum_drill_set_format(list, sizeof list, &d->drills) < 0)
+		snprintf(list, sizeof list, "(%zu drills)", d->drills.count);
 	if (dia == 0) {
 		rc |= add_violation(v, PLENUM_VIOLATION_DRILL_UNKNOWN, h->id, 0, h->drill,
-		                    "hole %d: drill #%d is unknown: number drills run from #1 to #80; "
-		                    "the allowed range is #%d-#%d",
-		                    h->id, h->drill, d->drill_small, d->drill_large);
-	} else {
-		int lo = d->drill_large < d->drill_small ? d->drill_large : d->drill_small;
-		int hi = d->drill_large < d->drill_small ? d->drill_small : d->drill_large;
-		if (h->drill < lo || h->drill > hi) {
-			int near = h->drill < lo ? lo : hi;
-			rc |= add_violation(v, PLENUM_VIOLATION_DRILL_RANGE, h->id, 0, h->drill,
-			                    "hole %d (#%d) is outside the allowed #%d-#%d: nearest allowed #%d "
-			                    "(%.4f in, %.2f mm; the hole is %.4f in)",
-			                    h->id, h->drill, d->drill_small, d->drill_large, near,
-			                    plenum_drill_inches(near), plenum_drill_diameter(near) * 1000,
-			                    plenum_drill_inches(h->drill));
-		}
+		                    "hole %d: drill %s is unknown: number drills run from #1 to #80, "
+		                    "metric drills from 0.1mm to 15.5mm; the allowed drills are %s",
+		                    h->id, name, list);
+	} else if (!listed && d->drills.count) {
+		int near = plenum_drill_set_nearest(&d->drills, dia, NULL);
+		char nn[PLENUM_DRILL_NAME_MAX];
+		rc |= add_violation(v, PLENUM_VIOLATION_DRILL_RANGE, h->id, 0, h->drill,
+		                    "hole %d (%s) is outside the allowed %s: nearest allowed %s "
+		                    "(%.4f in, %.2f mm; the hole is %.4f in)",
+		                    h->id, name, list, plenum_drill_name(nn, sizeof nn, near),
+		                    plenum_drill_inches(near), plenum_drill_diameter(near) * 1000,
+		                    plenum_drill_inches(h->drill));
 	}
 	double r = dia / 2;
 	/* The whole circle must lie on the sheet, then in the array region.
@@ -415,9 +427,9 @@ static int validate_hole(const plenum_design *d, const plenum_hole *h, plenum_vi
 			         d->region.height / PLENUM_INCH);
 		}
 		rc |= add_violation(v, PLENUM_VIOLATION_OUTSIDE_REGION, h->id, 0, move,
-		                    "hole %d (#%d) at (%.3f in, %.3f in) reaches %s outside the %s: "
+		                    "hole %d (%s) at (%.3f in, %.3f in) reaches %s outside the %s: "
 		                    "move it that far toward the centre",
-		                    h->id, h->drill, h->x / PLENUM_INCH, h->y / PLENUM_INCH,
+		                    h->id, name, h->x / PLENUM_INCH, h->y / PLENUM_INCH,
 		                    len_text(a, sizeof a, move), b);
 	}
 	return rc;
@@ -589,6 +601,28 @@ nonpositive:
 	return 0;
 }
 
+/* A layout may use at most max_drills distinct drills: each is a tool
+ * change, and a maker may own only a few. */
+static int validate_drill_count(const plenum_design *d, plenum_violations *out)
+{
+	if (d->max_drills <= 0)
+		return 0;
+	plenum_drill_set used;
+	plenum_drill_set_clear(&used);
+	for (size_t i = 0; i < d->nholes; i++)
+		if (plenum_drill_is_known(d->holes[i].drill))
+			plenum_drill_set_add(&used, d->holes[i].drill);
+	if (used.count <= (size_t)d->max_drills)
+		return 0;
+	char list[1024];
+	if (plenum_drill_set_format(list, sizeof list, &used) < 0)
+		snprintf(list, sizeof list, "...");
+	return add_violation(out, PLENUM_VIOLATION_DRILL_COUNT, 0, 0, (double)used.count,
+	                     "the holes use %zu distinct drills (%s), more than the design's "
+	                     "max-drills %d: give the holes of %zu of them drills already used",
+	                     used.count, list, d->max_drills, used.count - (size_t)d->max_drills);
+}
+
 static int validate_all(const plenum_design *d, plenum_violations *out)
 {
 	int rc;
@@ -610,6 +644,8 @@ static int validate_all(const plenum_design *d, plenum_violations *out)
 		                        d->nholes - upper)) < 0)
 			return rc;
 	}
+	if ((rc = validate_drill_count(d, out)) < 0)
+		return rc;
 	return validate_spacing(d, out);
 }
 

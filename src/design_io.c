@@ -145,6 +145,18 @@ int plenum_drill_snap(int *out, double diameter_m, const char *where,
 {
 	double dist;
 	int drill = plenum_drill_nearest(diameter_m, PLENUM_DRILL_MIN, PLENUM_DRILL_MAX, &dist);
+	/* The base design's own drills (metric ones too) compete with the number
+	 * drills: a 2.5 mm circle is the 2.5mm drill a maker listed, not #40. */
+	if (opts && opts->base && opts->base->drills.count) {
+		double d2;
+		int alt = plenum_drill_set_nearest(&opts->base->drills, diameter_m, &d2);
+		if (d2 < dist) {
+			drill = alt;
+			dist = d2;
+		}
+	}
+	char name[PLENUM_DRILL_NAME_MAX];
+	plenum_drill_name(name, sizeof name, drill);
 	if (!(dist <= PLENUM_SNAP_REFUSE_IN * PLENUM_INCH)) {
 		int a, b;
 		plenum_drill_two_nearest(diameter_m, &a, &b);
@@ -157,8 +169,8 @@ int plenum_drill_snap(int *out, double diameter_m, const char *where,
 	if (dist > PLENUM_SNAP_WARN_IN * PLENUM_INCH && opts && opts->warn) {
 		char msg[512];
 		locale_t old = plenum_c_locale_push();
-		snprintf(msg, sizeof msg, "%s: diameter %.4f in taken as #%d (%.4f in), %.4f in away",
-		         where, diameter_m / PLENUM_INCH, drill, plenum_drill_inches(drill),
+		snprintf(msg, sizeof msg, "%s: diameter %.4f in taken as %s (%.4f in), %.4f in away",
+		         where, diameter_m / PLENUM_INCH, name, plenum_drill_inches(drill),
 		         dist / PLENUM_INCH);
 		plenum_c_locale_pop(old);
 		opts->warn(msg, opts->payload);

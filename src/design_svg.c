@@ -84,6 +84,8 @@ typedef struct {
 	int drill;
 	int id;            /* assigned after the walk */
 	xmlNodePtr node;
+	double dia;        /* m, as drawn */
+	int meta;          /* 1: it draws the hole of the same id in <metadata> */
 } found_hole;
 
 typedef struct {
@@ -882,7 +884,7 @@ static const char *hidden_reason(xmlNodePtr n)
 	return "visibility:hidden";
 }
 
-static int add_found(svg_reader *r, xmlNodePtr n, double px, double py, int drill)
+static int add_found(svg_reader *r, xmlNodePtr n, double px, double py, int drill, double dia)
 {
 	if (r->nholes >= PLENUM_HOLES_MAX)
 		return fail(r, n, "more than %d holes", PLENUM_HOLES_MAX);
@@ -894,7 +896,7 @@ static int add_found(svg_reader *r, xmlNodePtr n, double px, double py, int dril
 		r->holes = h;
 		r->cap = cap;
 	}
-	r->holes[r->nholes++] = (found_hole){px, py, drill, 0, n};
+	r->holes[r->nholes++] = (found_hole){px, py, drill, 0, n, dia, 0};
 	return 0;
 }
 
@@ -902,7 +904,6 @@ static int add_found(svg_reader *r, xmlNodePtr n, double px, double py, int dril
 static int take_hole(svg_reader *r, xmlNodePtr n, const walk_state *st, double cx, double cy,
                      double rx, double ry)
 {
-	char where[PLENUM_NAME_MAX + 1280];
 	xmlNodePtr hid = st->display_none ? st->display_none : st->vis_hidden;
 	if (hid) {
 		if (hid == n)
@@ -961,13 +962,8 @@ static int take_hole(svg_reader *r, xmlNodePtr n, const walk_state *st, double c
 	double dia = 2 * sqrt(s1 * s2);
 	if (!(dia > 0))
 		return fail(r, n, "its transforms shrink it to nothing");
-	char what[128];
-	snprintf(where, sizeof where, "%s:%ld: %s", r->file, line_of(n), describe(what, sizeof what, n));
-	int drill;
-	int rc = plenum_drill_snap(&drill, dia, where, r->opts);
-	if (rc < 0)
-		return rc;
-	return add_found(r, n, px, py, drill);
+	/* the drill is chosen once the design, and so its drill list, is known */
+	return add_found(r, n, px, py, 0, dia);
 }
 
 static int take_sheet(svg_reader *r, xmlNodePtr n, const walk_state *st)
@@ -1327,6 +1323,8 @@ static int assign_ids(svg_reader *r, const plenum_design *taken)
 	qsort(used, taken->nholes, sizeof *used, int_cmp);
 	size_t nn = 0;
 	for (size_t i = 0; i < r->nholes; i++) {
+		if (r->holes[i].meta)
+			continue; /* it keeps the id of the hole it draws */
 		r->holes[i].id = 0;
 		int k = id_number(r->holes[i].node);
 		if (k > 0)
@@ -1350,7 +1348,7 @@ static int assign_ids(svg_reader *r, const plenum_design *taken)
 	}
 	for (size_t i = 0; i < r->nholes; i++) {
 		found_hole *h = &r->holes[i];
-		if (h->id)
+		if (h->id || h->meta)
 			continue;
 		h->id = ++top;
 		int k = id_number(h->node);
@@ -1366,6 +1364,53 @@ done:
 	free(used);
 	free(winner);
 	return rc;
+}
+
+/* A circle whose id names a hole of the design in <metadata> (hole-7 for
+ * hole 7) and that lies on it, at its drill's diameter, draws that hole,
+ * as the circles of `plenum export`'s holes-only SVG do: the design keeps
+ * its exact numbers and the circle adds nothing.  A circle anywhere else
+ * is a further hole, as on a template. */
+#define SAME_PLACE_M 1e-6
+
+/* The drill for a circle's diameter, among the number drills and the
+ * design's own list. */
+static int snap_found(const svg_reader *r, found_hole *h, const plenum_design *d)
+{
+	char where[PLENUM_NAME_MAX + 1280], what[128];
+	snprintf(where, sizeof where, "%s:%ld: %s", r->file, line_of(h->node),
+	         describe(what, sizeof what, h->node));
+	plenum_load_options o = PLENUM_LOAD_OPTIONS_INIT;
+	if (r->opts)
+		o = *r->opts;
+	o.base = d;
+	return plenum_drill_snap(&h->drill, h->dia, where, &o);
+}
+
+static void match_metadata(svg_reader *r, const plenum_design *d, double ox, double oy)
+{
+	for (size_t i = 0; i < r->nholes; i++) {
+		found_hole *h = &r->holes[i];
+		int k = id_number(h->node);
+		if (k <= 0)
+			continue;
+		const plenum_hole *dh = NULL;
+		for (size_t j = 0; j < d->nholes && !dh; j++)
+			if (d->holes[j].id == k)
+				dh = &d->holes[j];
+		if (!dh)
+			continue;
+		int taken = 0;
+		for (size_t j = 0; j < i && !taken; j++)
+			taken = r->holes[j].meta && r->holes[j].id == k;
+		double x = h->px - ox, y = oy - h->py;
+		if (taken || !(hypot(x - dh->x, y - dh->y) <= SAME_PLACE_M) ||
+		    !(fabs(h->dia - plenum_drill_diameter(dh->drill)) <= PLENUM_SNAP_WARN_IN * PLENUM_INCH))
+			continue;
+		h->meta = 1;
+		h->id = k;
+		h->drill = dh->drill;
+	}
 }
 
 /* ---- reading ---- */
@@ -1504,16 +1549,24 @@ int plenum_design_parse_svg(plenum_design *out, const char *data, size_t len,
 		ox = r.page_w / 2;
 		oy = r.page_h / 2;
 	}
+	if (design)
+		match_metadata(&r, out, ox, oy);
+	for (size_t i = 0; i < r.nholes; i++)
+		if (!r.holes[i].meta && (rc = snap_found(&r, &r.holes[i], out)) < 0)
+			goto done;
 	if ((rc = assign_ids(&r, out)) < 0)
 		goto done;
 	for (size_t i = 0; i < r.nholes && rc == 0; i++) {
 		const found_hole *h = &r.holes[i];
+		if (h->meta)
+			continue;
 		double x = h->px - ox, y = oy - h->py; /* SVG's y points down, plenum's up */
+		char dn[PLENUM_DRILL_NAME_MAX];
 		if (design && warn_more(&r, WARN_ADDED))
 			warn(&r, h->node,
 			     "a circle drawn over the template, not in its design (<metadata>, line %ld): "
-			     "added as hole %d (#%d) at (%.3f in, %.3f in) from %s",
-			     line_of(design), h->id, h->drill, x / PLENUM_INCH, y / PLENUM_INCH,
+			     "added as hole %d (%s) at (%.3f in, %.3f in) from %s",
+			     line_of(design), h->id, plenum_drill_name(dn, sizeof dn, h->drill), x / PLENUM_INCH, y / PLENUM_INCH,
 			     opts && opts->has_svg_origin ? "--svg-origin"
 			     : r.sheet                    ? "the centre of the sheet rectangle"
 			                                  : "the centre of the page");

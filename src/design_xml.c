@@ -210,28 +210,18 @@ static int read_drill(const reader *r, const char *attr, int *out)
 	return 0;
 }
 
-static int read_drill_range(const reader *r, int *small, int *large)
+static int read_drill_list(const reader *r, plenum_drill_set *out)
 {
 	xmlChar *v = xmlGetNoNsProp(r->node, (const xmlChar *)"drills");
 	if (!v)
 		return 0;
-	char buf[64];
-	snprintf(buf, sizeof buf, "%s", (const char *)v);
+	int rc = plenum_drill_set_parse(out, (const char *)v);
 	xmlFree(v);
-	char *dash = strchr(buf, '-');
-	int a, b;
-	if (!dash)
-		return fail_at(r, "drills", NULL, "expected a range such as #40-#25");
-	*dash = '\0';
-	if (plenum_drill_parse(&a, buf) < 0 || plenum_drill_parse(&b, dash + 1) < 0) {
+	if (rc < 0) {
 		char msg[1024];
 		snprintf(msg, sizeof msg, "%s", plenum_error_message());
 		return fail_at(r, "drills", NULL, msg);
 	}
-	/* Number drills grow as their numbers fall: the smaller size has the
-	 * larger number, whichever way round the range is written. */
-	*small = a > b ? a : b;
-	*large = a > b ? b : a;
 	return 0;
 }
 
@@ -274,8 +264,12 @@ static int read_element(const reader *r, plenum_design *d)
 		    (rc = read_qty(r, "height", PLENUM_QTY_LENGTH, &d->region.height)) < 0 ||
 		    (rc = read_qty(r, "radius", PLENUM_QTY_LENGTH, &d->region.radius)) < 0 ||
 		    (rc = read_qty(r, "min-spacing", PLENUM_QTY_LENGTH, &d->min_spacing)) < 0 ||
-		    (rc = read_drill_range(r, &d->drill_small, &d->drill_large)) < 0)
+		    (rc = read_drill_list(r, &d->drills)) < 0)
 			return rc;
+		unsigned long long k = (unsigned long long)d->max_drills;
+		if ((rc = read_uint(r, "max-drills", PLENUM_DRILL_CODE_MAX, &k)) < 0)
+			return rc;
+		d->max_drills = (int)k;
 	} else if (!strcmp(n, "pendulum")) {
 		if ((rc = read_qty(r, "length", PLENUM_QTY_LENGTH, &d->pendulum.length)) < 0 ||
 		    (rc = read_qty(r, "mass", PLENUM_QTY_MASS, &d->pendulum.mass)) < 0 ||
@@ -504,7 +498,14 @@ int plenum_design_write_xml(const plenum_design *d, plenum_buf *b)
 		TRY(put_qty(b, "height", d->region.height, PLENUM_QTY_LENGTH));
 	}
 	TRY(put_qty(b, "min-spacing", d->min_spacing, PLENUM_QTY_LENGTH));
-	TRY(plenum_buf_printf(b, " drills=\"#%d-#%d\"/>\n  <pendulum", d->drill_small, d->drill_large));
+	{
+		char list[1024];
+		TRY(plenum_drill_set_format(list, sizeof list, &d->drills));
+		TRY(plenum_buf_printf(b, " drills=\"%s\"", list));
+	}
+	if (d->max_drills > 0)
+		TRY(plenum_buf_printf(b, " max-drills=\"%d\"", d->max_drills));
+	TRY(plenum_buf_puts(b, "/>\n  <pendulum"));
 	TRY(put_qty(b, "length", d->pendulum.length, PLENUM_QTY_LENGTH));
 	TRY(put_qty(b, "mass", d->pendulum.mass, PLENUM_QTY_MASS));
 	TRY(put_qty(b, "cone-radius", d->pendulum.cone_radius, PLENUM_QTY_LENGTH));
@@ -545,7 +546,12 @@ int plenum_design_write_xml(const plenum_design *d, plenum_buf *b)
 		TRY(plenum_buf_printf(b, "    <hole id=\"%d\"", h->id));
 		TRY(put_qty(b, "x", h->x, PLENUM_QTY_LENGTH));
 		TRY(put_qty(b, "y", h->y, PLENUM_QTY_LENGTH));
-		TRY(plenum_buf_printf(b, " drill=\"#%d\"/>\n", h->drill));
+		char name[PLENUM_DRILL_NAME_MAX];
+		if (plenum_drill_is_known(h->drill))
+			plenum_drill_name(name, sizeof name, h->drill);
+		else
+			snprintf(name, sizeof name, "#%d", h->drill);
+		TRY(plenum_buf_printf(b, " drill=\"%s\"/>\n", name));
 	}
 	TRY(plenum_buf_puts(b, "  </holes>\n</design>\n"));
 #undef TRY

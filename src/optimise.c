@@ -117,8 +117,12 @@ struct plenum_optimiser {
 	plenum_design best;   /* the best scored so far (valid) */
 	double best_j;        /* -inf before the first evaluation */
 	size_t n;             /* holes */
-	int drills[PLENUM_DRILL_MAX]; /* allowed drills, smallest diameter first */
+	int drills[PLENUM_DRILL_CODE_MAX]; /* allowed drills, smallest diameter first */
 	int nd;
+	/* With the design's max_drills below nd, the search also chooses a
+	 * palette: this many variables, each an index into drills, and a
+	 * hole's size index then picks one of the palette (sorted).  0: none. */
+	int palette;
 	double scale;         /* m per unit of a position variable */
 	double spacing;       /* m, the spacing candidates keep */
 	double r_max;         /* m, radius of the largest allowed drill */
@@ -142,15 +146,14 @@ struct plenum_optimiser {
 
 static int allowed_drills(plenum_optimiser *o, const plenum_design *d)
 {
-	int lo = d->drill_large < d->drill_small ? d->drill_large : d->drill_small;
-	int hi = d->drill_large < d->drill_small ? d->drill_small : d->drill_large;
-	if (lo < PLENUM_DRILL_MIN || hi > PLENUM_DRILL_MAX)
-		return plenum_error(PLENUM_EINPUT, "drill range #%d-#%d is not within #1-#80",
-		                    d->drill_small, d->drill_large);
-	o->nd = 0;
-	/* Higher numbers are smaller drills throughout the table. */
-	for (int k = hi; k >= lo; k--)
-		o->drills[o->nd++] = k;
+	for (size_t i = 0; i < d->drills.count; i++)
+		if (!plenum_drill_is_known(d->drills.code[i]))
+			return plenum_error(PLENUM_EINPUT, "the drill list holds the unknown drill code %d",
+			                    d->drills.code[i]);
+	if (!d->drills.count)
+		return plenum_error(PLENUM_EINPUT, "the design allows no drill: give a drill list");
+	o->nd = (int)plenum_drill_set_by_diameter(&d->drills, o->drills);
+	o->palette = d->max_drills > 0 && d->max_drills < o->nd ? d->max_drills : 0;
 	o->r_max = plenum_drill_diameter(o->drills[o->nd - 1]) / 2;
 	return 0;
 }
@@ -161,6 +164,43 @@ static int drill_index(const plenum_optimiser *o, int drill)
 		if (o->drills[k] == drill)
 			return k;
 	return -1;
+}
+
+/* Gives the start's holes drills the design allows: a drill off the list
+ * becomes the nearest listed one, and with max_drills only the most used
+ * drills stay (ties to the smaller), the others' holes taking the nearest
+ * of those. */
+static void fit_drills(plenum_optimiser *o)
+{
+	plenum_design *d = &o->work;
+	long count[PLENUM_DRILL_CODE_MAX] = {0};
+	for (size_t i = 0; i < o->n; i++) {
+		plenum_hole *h = &d->holes[i];
+		if (drill_index(o, h->drill) < 0) {
+			double dia = plenum_drill_diameter(h->drill);
+			h->drill = dia > 0 ? plenum_drill_set_nearest(&d->drills, dia, NULL) : o->drills[0];
+		}
+		count[drill_index(o, h->drill)]++;
+	}
+	if (!d->max_drills)
+		return;
+	plenum_drill_set keep;
+	plenum_drill_set_clear(&keep);
+	for (int j = 0; j < d->max_drills; j++) {
+		int best = -1;
+		for (int k = 0; k < o->nd; k++)
+			if (count[k] > 0 && (best < 0 || count[k] > count[best]))
+				best = k;
+		if (best < 0)
+			break;
+		plenum_drill_set_add(&keep, o->drills[best]);
+		count[best] = 0;
+	}
+	for (size_t i = 0; i < o->n; i++) {
+		plenum_hole *h = &d->holes[i];
+		if (!plenum_drill_set_contains(&keep, h->drill))
+			h->drill = plenum_drill_set_nearest(&keep, plenum_drill_diameter(h->drill), NULL);
+	}
 }
 
 /* Lattice points of spacing s inside the region (for the smallest drill),
@@ -253,17 +293,59 @@ static void centre_bounds(const plenum_optimiser *o, size_t i, double *ax, doubl
 
 static size_t dim(const plenum_optimiser *o)
 {
-	return o->relaxed ? 3 * o->n : 2 * o->n;
+	return o->relaxed ? 3 * o->n + (size_t)o->palette : 2 * o->n;
+}
+
+/* The palette's drill indices, ascending, from the palette variables. */
+static void palette_of(const plenum_optimiser *o, const double *x, int *idx)
+{
+	const double *p = x + 3 * o->n;
+	for (int j = 0; j < o->palette; j++) {
+		int di = isfinite(p[j]) ? (int)floor(p[j]) : 0;
+		idx[j] = di < 0 ? 0 : (di >= o->nd ? o->nd - 1 : di);
+		for (int k = j; k > 0 && idx[k] < idx[k - 1]; k--) {
+			int t = idx[k];
+			idx[k] = idx[k - 1];
+			idx[k - 1] = t;
+		}
+	}
 }
 
 static void encode(plenum_optimiser *o, const plenum_design *d, double *x)
 {
 	size_t k = 0;
+	/* with a palette: the distinct drills the holes use (at most palette of
+	 * them, the start keeps the rule), the last repeated to fill it */
+	int used[PLENUM_DRILL_CODE_MAX], nu = 0;
+	if (o->relaxed && o->palette) {
+		for (size_t i = 0; i < o->n; i++) {
+			int di = drill_index(o, d->holes[i].drill);
+			di = di < 0 ? 0 : di;
+			int j = 0;
+			while (j < nu && used[j] < di)
+				j++;
+			if (j < nu && used[j] == di)
+				continue;
+			if (nu == o->palette)
+				continue;
+			memmove(&used[j + 1], &used[j], (size_t)(nu - j) * sizeof *used);
+			used[j] = di;
+			nu++;
+		}
+		for (int j = 0; j < o->palette; j++)
+			x[3 * o->n + (size_t)j] = (nu ? used[j < nu ? j : nu - 1] : 0) + 0.5;
+	}
 	for (size_t i = 0; i < o->n; i++) {
 		x[k++] = d->holes[i].x / o->scale;
 		x[k++] = d->holes[i].y / o->scale;
 		if (o->relaxed) {
 			int di = drill_index(o, d->holes[i].drill);
+			if (o->palette) {
+				int j = 0;
+				while (j < nu - 1 && used[j] < di)
+					j++;
+				di = j;
+			}
 			x[k++] = (di < 0 ? 0 : di) + 0.5;
 		}
 	}
@@ -274,6 +356,10 @@ static void encode(plenum_optimiser *o, const plenum_design *d, double *x)
 static void decode(plenum_optimiser *o, const double *x)
 {
 	size_t k = 0;
+	int pal[PLENUM_DRILL_CODE_MAX];
+	if (o->relaxed && o->palette)
+		palette_of(o, x, pal);
+	int n = o->relaxed && o->palette ? o->palette : o->nd;
 	for (size_t i = 0; i < o->n; i++) {
 		plenum_hole *h = &o->work.holes[i];
 		h->x = x[k++] * o->scale;
@@ -281,8 +367,8 @@ static void decode(plenum_optimiser *o, const double *x)
 		if (o->relaxed) {
 			double s = x[k++];
 			int di = isfinite(s) ? (int)floor(s) : 0;
-			di = di < 0 ? 0 : (di >= o->nd ? o->nd - 1 : di);
-			h->drill = o->drills[di];
+			di = di < 0 ? 0 : (di >= n ? n - 1 : di);
+			h->drill = o->drills[o->palette ? pal[di] : di];
 		}
 	}
 }
@@ -533,10 +619,16 @@ static void set_bounds(plenum_optimiser *o, const plenum_design *from)
 		o->dx[k++] = STEP_SEARCH;
 		if (o->relaxed) {
 			o->lb[k] = 0;
-			o->ub[k] = o->nd;
-			o->dx[k++] = STEP_SIZE;
+			o->ub[k] = o->palette ? o->palette : o->nd;
+			o->dx[k++] = o->palette && o->palette < STEP_SIZE ? o->palette : STEP_SIZE;
 		}
 	}
+	if (o->relaxed)
+		for (int j = 0; j < o->palette; j++, k++) {
+			o->lb[k] = 0;
+			o->ub[k] = o->nd;
+			o->dx[k] = STEP_SIZE;
+		}
 	if (!o->relaxed)
 		for (k = 0; k < dim(o); k++)
 			o->dx[k] = STEP_POLISH;
@@ -733,9 +825,7 @@ int plenum_optimiser_new(plenum_optimiser **out, const plenum_design *d, const p
 		if ((rc = plenum_design_validate(&o->work, &v)) < 0)
 			goto done;
 		if (v.count) {
-			for (size_t i = 0; i < o->n; i++)
-				if (drill_index(o, o->work.holes[i].drill) < 0)
-					o->work.holes[i].drill = o->drills[0];
+			fit_drills(o);
 			o->relaxed = 0;
 			repair(o);
 			o->start_repaired = 1;
@@ -751,7 +841,7 @@ int plenum_optimiser_new(plenum_optimiser **out, const plenum_design *d, const p
 		o->start_random = 1;
 		o->start_repaired = 0;
 	}
-	size_t nv = o->n ? 3 * o->n : 1;
+	size_t nv = o->n ? 3 * o->n + (size_t)o->palette : 1;
 	o->lb = calloc(nv, sizeof *o->lb);
 	o->ub = calloc(nv, sizeof *o->ub);
 	o->x = calloc(nv, sizeof *o->x);

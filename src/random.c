@@ -5,6 +5,7 @@
  * size), drills are ANSI numbers and attempts, not successes, are bounded. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 #include "plenum/common.h"
 #include "plenum/drill.h"
 #include "plenum/random.h"
@@ -85,11 +86,28 @@ int plenum_random_layout(plenum_design *d, size_t count, plenum_rng *rng, size_t
 	if (count > PLENUM_HOLES_MAX)
 		return plenum_error(PLENUM_EINPUT, "%zu holes is more than the limit of %d", count,
 		                    PLENUM_HOLES_MAX);
-	int lo = d->drill_large < d->drill_small ? d->drill_large : d->drill_small;
-	int hi = d->drill_large < d->drill_small ? d->drill_small : d->drill_large;
-	if (lo < PLENUM_DRILL_MIN || hi > PLENUM_DRILL_MAX)
-		return plenum_error(PLENUM_EINPUT, "drill range #%d-#%d is not within #1-#80",
-		                    d->drill_small, d->drill_large);
+	/* The pool of drills: the design's list, or with max_drills a seeded
+	 * choice of that many of them, each hole then uniform over the pool.
+	 * The list is in ascending code, so #40-#25 draws as it always has. */
+	int pool[PLENUM_DRILL_CODE_MAX];
+	size_t npool = d->drills.count;
+	for (size_t i = 0; i < npool; i++)
+		if (!plenum_drill_is_known(d->drills.code[i]))
+			return plenum_error(PLENUM_EINPUT, "the drill list holds the unknown drill code %d",
+			                    d->drills.code[i]);
+	if (!npool)
+		return plenum_error(PLENUM_EINPUT, "the design allows no drill: give a drill list");
+	memcpy(pool, d->drills.code, npool * sizeof *pool);
+	if (d->max_drills > 0 && (size_t)d->max_drills < npool) {
+		/* a partial Fisher-Yates shuffle: the first max_drills are the choice */
+		for (size_t i = 0; i < (size_t)d->max_drills; i++) {
+			size_t j = i + (size_t)plenum_rng_below(rng, (uint64_t)(npool - i));
+			int t = pool[i];
+			pool[i] = pool[j];
+			pool[j] = t;
+		}
+		npool = (size_t)d->max_drills;
+	}
 	if (!(d->min_spacing >= 0) || !isfinite(d->min_spacing))
 		return plenum_error(PLENUM_EINPUT, "the spacing (%g m) must be a finite length of zero or more",
 		                    d->min_spacing);
@@ -107,7 +125,7 @@ int plenum_random_layout(plenum_design *d, size_t count, plenum_rng *rng, size_t
 	size_t tries = 0;
 	while (d->nholes < count && tries < attempts) {
 		tries++;
-		int drill = lo + (int)plenum_rng_below(rng, (uint64_t)(hi - lo + 1));
+		int drill = pool[plenum_rng_below(rng, (uint64_t)npool)];
 		double r = plenum_drill_diameter(drill) / 2;
 		double x, y;
 		if (d->region.shape == PLENUM_REGION_DISC) {

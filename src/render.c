@@ -698,14 +698,17 @@ static void title_lines(layout *L, const char *pages_line)
 	for (size_t i = 0; i < L->nrows; i++) {
 		if (L->rows[i].bad)
 			continue;
-		if (!small || L->rows[i].drill > small)
+		double dia = plenum_drill_diameter(L->rows[i].drill);
+		if (!small || dia < plenum_drill_diameter(small))
 			small = L->rows[i].drill;
-		if (!large || L->rows[i].drill < large)
+		if (!large || dia > plenum_drill_diameter(large))
 			large = L->rows[i].drill;
 	}
+	char sn[PLENUM_DRILL_NAME_MAX], ln[PLENUM_DRILL_NAME_MAX];
 	if (small)
-		fmt(b, sizeof b, "%zu hole%s with %zu drill%s (#%d to #%d), centres at least %.2f mm (%.3f in) apart",
-		    d->nholes, d->nholes == 1 ? "" : "s", L->nrows, L->nrows == 1 ? "" : "s", small, large,
+		fmt(b, sizeof b, "%zu hole%s with %zu drill%s (%s to %s), centres at least %.2f mm (%.3f in) apart",
+		    d->nholes, d->nholes == 1 ? "" : "s", L->nrows, L->nrows == 1 ? "" : "s",
+		    plenum_drill_name(sn, sizeof sn, small), plenum_drill_name(ln, sizeof ln, large),
 		    d->min_spacing / MM, d->min_spacing / INCH);
 	else
 		fmt(b, sizeof b, "%zu holes, centres at least %.2f mm (%.3f in) apart", d->nholes,
@@ -837,7 +840,7 @@ static int legend_rows(layout *L)
 	for (size_t k = 0; k < L->nrows; k++) {
 		char cell[5][72];
 		double in = plenum_drill_inches(L->rows[k].drill);
-		fmt(cell[0], sizeof cell[0], "#%d", L->rows[k].drill);
+		plenum_drill_name(cell[0], sizeof cell[0], L->rows[k].drill);
 		fmt(cell[1], sizeof cell[1], "%.4f", in);
 		fmt(cell[2], sizeof cell[2], "%.3f", in * 25.4);
 		fmt(cell[3], sizeof cell[3], "%zu", L->rows[k].count);
@@ -1584,9 +1587,10 @@ static int make_layout(layout *L, const plenum_design *d, const plenum_template_
 		const plenum_hole *h = &d->holes[i];
 		L->r[i] = plenum_hole_diameter(h) / 2;
 		fmt(L->num_text[i], sizeof L->num_text[i], "%d", L->plan.hole_number[i]);
-		if (plenum_drill_diameter(h->drill) > 0)
-			fmt(L->drill_text[i], sizeof L->drill_text[i], " #%d", h->drill);
-		else
+		if (plenum_drill_diameter(h->drill) > 0) {
+			char dn[PLENUM_DRILL_NAME_MAX];
+			fmt(L->drill_text[i], sizeof L->drill_text[i], " %s", plenum_drill_name(dn, sizeof dn, h->drill));
+		} else
 			fmt(L->drill_text[i], sizeof L->drill_text[i], " #%d?", h->drill);
 		L->num_w[i] = text_width(L->m, L->num_text[i], FS_LABEL, 1);
 	}
@@ -2080,7 +2084,13 @@ static void draw_legend(const layout *L, cairo_t *cr, const legend_part *lp)
 		const legend_row *row = &L->rows[k];
 		char cell[5][72];
 		double in = plenum_drill_inches(row->drill);
-		fmt(cell[0], sizeof cell[0], "#%d%s", row->drill, row->bad ? "?" : "");
+		{
+			char dn[PLENUM_DRILL_NAME_MAX];
+			if (row->bad)
+				fmt(cell[0], sizeof cell[0], "#%d?", row->drill);
+			else
+				fmt(cell[0], sizeof cell[0], "%s", plenum_drill_name(dn, sizeof dn, row->drill));
+		}
 		fmt(cell[1], sizeof cell[1], "%.4f", in);
 		fmt(cell[2], sizeof cell[2], "%.3f", in * 25.4);
 		fmt(cell[3], sizeof cell[3], "%zu", row->count);

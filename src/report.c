@@ -1012,8 +1012,13 @@ static void design_summary_rows(datafiles *fs, plenum_buf *b, const plenum_repor
 	kv_num(fs, b, "sheet_width", d->sheet.width, "m");
 	kv_num(fs, b, "sheet_height", d->sheet.height, "m");
 	kv_num(fs, b, "min_spacing", d->min_spacing, "m");
-	kv_num(fs, b, "drill_small", d->drill_small, "");
-	kv_num(fs, b, "drill_large", d->drill_large, "");
+	{
+		/* the codes of the smallest and the largest listed drill (drill.h) */
+		int by[PLENUM_DRILL_CODE_MAX];
+		size_t nd = plenum_drill_set_by_diameter(&d->drills, by);
+		kv_num(fs, b, "drill_small", nd ? by[0] : 0, "");
+		kv_num(fs, b, "drill_large", nd ? by[nd - 1] : 0, "");
+	}
 	kv_num(fs, b, "small_swing_period", plenum_model_period(r->m), "s");
 }
 
@@ -1392,7 +1397,7 @@ static void draw_holes(pdf *p, const plenum_axes *a, int zones, int labels)
 		plenum_canvas_text(p->c, qx + 2.0, py - 2.0, 7, PLENUM_ALIGN_LEFT, 1, PLENUM_BLACK,
 		                   fmt(buf, sizeof buf, "%d", h->id));
 		plenum_canvas_text(p->c, qx + 2.0, py + 6.0, 6, PLENUM_ALIGN_LEFT, 0, FAINT,
-		                   fmt(buf, sizeof buf, "#%d", h->drill));
+		                   plenum_drill_name(buf, sizeof buf, h->drill));
 	}
 }
 
@@ -1546,7 +1551,8 @@ static void page_summary(pdf *p)
 		fmt(regionx, 96, "%s x %s", exact(a, 40, d->region.width, PLENUM_QTY_LENGTH),
 		    exact(b, 40, d->region.height, PLENUM_QTY_LENGTH));
 	}
-	fmt(drills, 96, "#%d to #%d", d->drill_small, d->drill_large);
+	if (plenum_drill_set_format(drills, 96, &d->drills) < 0)
+		fmt(drills, 96, "%zu drills", d->drills.count);
 	if (d->air.supply == PLENUM_SUPPLY_FLOW)
 		fmt(supply, 96, "flow %.4g m^3/s, Cd %.3g", d->air.flow, d->air.discharge);
 	else

@@ -8,6 +8,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include "drill.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -74,7 +75,7 @@ typedef struct {
 	int id;     /* positive, unique within the design */
 	double x;   /* m */
 	double y;   /* m */
-	int drill;  /* ANSI number drill, 1-80 */
+	int drill;  /* drill code (drill.h): number drill 1-80, metric 101-255 */
 } plenum_hole;
 
 typedef struct plenum_design {
@@ -83,8 +84,8 @@ typedef struct plenum_design {
 	plenum_sheet sheet;
 	plenum_region region;
 	double min_spacing;    /* m, centre to centre, 0.4 in */
-	int drill_small;       /* number of the smallest allowed drill, 40 */
-	int drill_large;       /* number of the largest allowed drill, 25 */
+	plenum_drill_set drills; /* the drills holes may take (a maker's own), #40-#25 */
+	int max_drills;        /* distinct drills a layout may use; 0: no limit */
 	plenum_pendulum pendulum;
 	plenum_air air;
 	plenum_provenance provenance;
@@ -132,12 +133,13 @@ double plenum_design_plenum_pressure(const plenum_design *d);
 
 typedef enum {
 	PLENUM_VIOLATION_PARAMETER,      /* a parameter makes no physical sense */
-	PLENUM_VIOLATION_DRILL_UNKNOWN,  /* not a number drill #1-#80 */
-	PLENUM_VIOLATION_DRILL_RANGE,    /* outside the design's allowed range */
+	PLENUM_VIOLATION_DRILL_UNKNOWN,  /* not a known drill (drill.h) */
+	PLENUM_VIOLATION_DRILL_RANGE,    /* not among the design's drills */
 	PLENUM_VIOLATION_OUTSIDE_SHEET,  /* the hole's circle leaves the sheet */
 	PLENUM_VIOLATION_OUTSIDE_REGION, /* the hole's circle leaves the array region */
 	PLENUM_VIOLATION_SPACING,        /* two holes closer than min_spacing */
-	PLENUM_VIOLATION_DUPLICATE_ID
+	PLENUM_VIOLATION_DUPLICATE_ID,
+	PLENUM_VIOLATION_DRILL_COUNT     /* more distinct drills than max_drills */
 } plenum_violation_kind;
 
 typedef struct {

@@ -60,7 +60,7 @@ int plenum_design_parse_svg(plenum_design *out, const char *data, size_t len,
                             const char *name, const plenum_load_options *opts);
 
 /* Diameters read from files that give them (tsv, svg) snap to the nearest
- * number drill: a warning past PLENUM_SNAP_WARN_IN, a refusal past
+ * number drill, or drill of the base design's list (opts->base): a warning past PLENUM_SNAP_WARN_IN, a refusal past
  * PLENUM_SNAP_REFUSE_IN, the tolerances of the paper's hole file. */
 #define PLENUM_SNAP_WARN_IN 0.0005 /* in */
 #define PLENUM_SNAP_REFUSE_IN 0.005 /* in */

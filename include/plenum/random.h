@@ -15,7 +15,9 @@ extern "C" {
 
 /* Replaces d's holes by count holes placed uniformly in d's region by
  * rejection sampling under d's spacing rule (each hole's circle wholly in
- * the region), drills uniform over d's allowed range.  At most attempts
+ * the region), drills uniform over d's drill list, or, when d->max_drills
+ * is less than the list, over that many drills of it chosen first by the
+ * same generator.  At most attempts
  * candidate positions are tried in all (0: 1000 per hole).  *placed (may be
  * NULL) gets the number placed; if fewer than count fit, returns
  * PLENUM_EINPUT with a message saying how many did, and d keeps those. */

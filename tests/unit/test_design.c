@@ -55,8 +55,10 @@ static void test_defaults(void)
 	CHECK_NEAR(d.region.width, 4 * IN, 1e-15);
 	CHECK_NEAR(d.region.height, 4 * IN, 1e-15);
 	CHECK_NEAR(d.min_spacing, 0.4 * IN, 1e-15);
-	CHECK_EQ_INT(d.drill_small, 40);
-	CHECK_EQ_INT(d.drill_large, 25);
+	CHECK_EQ_INT((int)d.drills.count, 16);
+	CHECK_EQ_INT(d.drills.code[0], 25);
+	CHECK_EQ_INT(d.drills.code[15], 40);
+	CHECK_EQ_INT(d.max_drills, 0);
 	/* the paper's Appendix V */
 	CHECK(d.pendulum.length == 0.445);
 	CHECK(d.pendulum.mass == 0.009);
@@ -440,11 +442,11 @@ static void test_bad_parameters(void)
 		CHECK_CONTAINS(v.items[0].message, "does not fit");
 	plenum_violations_free(&v);
 	plenum_design_init(&d);
-	d.drill_small = 90;
+	d.drills.code[15] = 90; /* a list filled by hand, not through drill.h */
 	validate(&d, &v);
 	CHECK_EQ_INT(v.count, 1);
 	if (v.count)
-		CHECK_CONTAINS(v.items[0].message, "#90");
+		CHECK_CONTAINS(v.items[0].message, "code 90");
 	plenum_violations_free(&v);
 	plenum_design_free(&d);
 }
@@ -689,7 +691,7 @@ static void test_100000_holes_under_a_second(void)
  * it out: rows sqrt(3)/2 s apart, odd rows shifted by s/2, centred. */
 static size_t hex_fill(plenum_design *d)
 {
-	double s = d->min_spacing, r = plenum_drill_diameter(d->drill_small) / 2;
+	double s = d->min_spacing, r = plenum_drill_diameter(d->drills.code[d->drills.count - 1]) / 2;
 	double hx, hy;
 	plenum_region_half_extent(&d->region, &hx, &hy);
 	double dy = s * sqrt(3.0) / 2;
@@ -698,7 +700,7 @@ static size_t hex_fill(plenum_design *d)
 		for (long i = -(long)(hx / s) - 2; i <= (long)(hx / s) + 2; i++) {
 			double x = i * s + ((j & 1) ? s / 2 : 0), y = j * dy;
 			if (plenum_region_contains(&d->region, x, y, r))
-				plenum_design_add_hole(d, id++, x, y, d->drill_small);
+				plenum_design_add_hole(d, id++, x, y, d->drills.code[d->drills.count - 1]);
 		}
 	return d->nholes;
 }

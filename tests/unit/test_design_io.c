@@ -42,8 +42,9 @@ static void test_read_example(void)
 	CHECK(d.region.width == 0.1016);
 	CHECK(d.region.height == 0.1016);
 	CHECK(d.min_spacing == 0.01016);
-	CHECK_EQ_INT(d.drill_small, 40);
-	CHECK_EQ_INT(d.drill_large, 25);
+	CHECK_EQ_INT((int)d.drills.count, 16);
+	CHECK_EQ_INT(d.drills.code[0], 25);
+	CHECK_EQ_INT(d.drills.code[15], 40);
 	CHECK(d.pendulum.length == 0.445);
 	CHECK(d.pendulum.mass == 0.009);
 	CHECK(d.pendulum.cone_radius == 0.019);
@@ -66,8 +67,9 @@ static void test_read_example(void)
 	char *p = strstr(text, "#40-#25");
 	memcpy(p, "#25-#40", 7);
 	CHECK_EQ_INT(parse_xml(&d, text, "swapped.xml"), 0);
-	CHECK_EQ_INT(d.drill_small, 40);
-	CHECK_EQ_INT(d.drill_large, 25);
+	CHECK_EQ_INT((int)d.drills.count, 16);
+	CHECK_EQ_INT(d.drills.code[0], 25);
+	CHECK_EQ_INT(d.drills.code[15], 40);
 	plenum_design_free(&d);
 }
 
@@ -84,8 +86,10 @@ static void check_same_parameters(const plenum_design *a, const plenum_design *b
 	if (a->region.shape == PLENUM_REGION_DISC)
 		CHECK(a->region.radius == b->region.radius);
 	CHECK(a->min_spacing == b->min_spacing);
-	CHECK_EQ_INT(a->drill_small, b->drill_small);
-	CHECK_EQ_INT(a->drill_large, b->drill_large);
+	CHECK_EQ_INT((int)a->drills.count, (int)b->drills.count);
+	for (size_t i = 0; i < a->drills.count && i < b->drills.count; i++)
+		CHECK_EQ_INT(a->drills.code[i], b->drills.code[i]);
+	CHECK_EQ_INT(a->max_drills, b->max_drills);
 	CHECK(a->pendulum.length == b->pendulum.length);
 	CHECK(a->pendulum.mass == b->pendulum.mass);
 	CHECK(a->pendulum.cone_radius == b->pendulum.cone_radius);

@@ -52,7 +52,8 @@ static void ring_counts(const double *x, const double *y, size_t n, double R, lo
 static void disc_design(plenum_design *d)
 {
 	plenum_design_init_paper_simulation(d);
-	d->drill_small = d->drill_large = 32;
+	plenum_drill_set_clear(&d->drills);
+	plenum_drill_set_add(&d->drills, 32);
 	d->min_spacing = 1e-6;
 }
 
@@ -149,8 +150,7 @@ static void check_layout(const plenum_design *d, size_t count, const char *label
 	for (size_t i = 0; i < d->nholes; i++) {
 		const plenum_hole *a = &d->holes[i];
 		CHECK_EQ_INT(a->id, (long long)i + 1);
-		CHECK_MSG(a->drill >= d->drill_large && a->drill <= d->drill_small, "%s: drill #%d", label,
-		          a->drill);
+		CHECK_MSG(plenum_drill_set_contains(&d->drills, a->drill), "%s: drill #%d", label, a->drill);
 		CHECK_MSG(plenum_region_contains(&d->region, a->x, a->y, plenum_hole_diameter(a) / 2),
 		          "%s: hole %d leaves the region", label, a->id);
 		for (size_t j = i + 1; j < d->nholes; j++) {
@@ -309,9 +309,9 @@ static void test_impossible_count(void)
 	CHECK_CONTAINS(plenum_error_message(), "no area");
 	plenum_design_free(&d);
 	plenum_design_init(&d);
-	d.drill_small = 90;
+	d.drills.code[15] = 90; /* a list filled by hand, not through drill.h */
 	CHECK_EQ_INT(plenum_random_layout(&d, 3, &rng, 0, &placed), PLENUM_EINPUT);
-	CHECK_CONTAINS(plenum_error_message(), "#90");
+	CHECK_CONTAINS(plenum_error_message(), "code 90");
 	/* a spacing that is no length is refused, not used (UBSan watches) */
 	const double bad[] = {INFINITY, NAN, -0.001};
 	for (int i = 0; i < 3; i++) {
