@@ -342,6 +342,19 @@ static int validate_parameters(const plenum_design *d, plenum_violations *v)
 			rc |= add_violation(v, PLENUM_VIOLATION_PARAMETER, 0, 0, d->drills.code[i],
 			                    "the design's drill list holds the unknown drill code %d",
 			                    d->drills.code[i]);
+	{
+		int by[PLENUM_DRILL_CODE_MAX];
+		size_t nd = plenum_drill_set_by_diameter(&d->drills, by);
+		double hx, hy;
+		plenum_region_half_extent(&d->region, &hx, &hy);
+		double r = nd ? plenum_drill_diameter(by[0]) / 2 : 0;
+		char name[PLENUM_DRILL_NAME_MAX];
+		if (nd && r > 0 && hx > 0 && hy > 0 && !plenum_region_contains(&d->region, 0, 0, r))
+			rc |= add_violation(v, PLENUM_VIOLATION_PARAMETER, 0, 0, 2 * r,
+			                    "no drill of the list fits in the array: the smallest, %s "
+			                    "(%.2f mm), is wider than the region; list smaller drills",
+			                    plenum_drill_name(name, sizeof name, by[0]), 2 * r * 1e3);
+	}
 	if (d->max_drills < 0)
 		rc |= add_violation(v, PLENUM_VIOLATION_PARAMETER, 0, 0, d->max_drills,
 		                    "max-drills must be 1 or more (it is %d)", d->max_drills);

@@ -241,8 +241,11 @@ static int parse_item(plenum_drill_set *s, const char *item, const char *list)
 	const char *dash = strchr(item, '-');
 	if (!dash) {
 		int c;
-		if (plenum_drill_parse(&c, item) < 0)
-			return plenum_error(PLENUM_EINPUT, "drill list '%s': %s", list, plenum_error_message());
+		if (plenum_drill_parse(&c, item) < 0) {
+			char why[512];
+			snprintf(why, sizeof why, "%s", plenum_error_message());
+			return plenum_error(PLENUM_EINPUT, "drill list '%s': %s", list, why);
+		}
 		return plenum_drill_set_add(s, c);
 	}
 	size_t na = (size_t)(dash - item);
@@ -252,9 +255,11 @@ static int parse_item(plenum_drill_set *s, const char *item, const char *list)
 	a[na] = '\0';
 	snprintf(b, sizeof b, "%s", dash + 1);
 	int from, to;
-	if (plenum_drill_parse(&from, a) < 0 || plenum_drill_parse(&to, b) < 0)
-		return plenum_error(PLENUM_EINPUT, "drill list '%s': in the range '%s': %s", list, item,
-		                    plenum_error_message());
+	if (plenum_drill_parse(&from, a) < 0 || plenum_drill_parse(&to, b) < 0) {
+		char why[512];
+		snprintf(why, sizeof why, "%s", plenum_error_message());
+		return plenum_error(PLENUM_EINPUT, "drill list '%s': in the range '%s': %s", list, item, why);
+	}
 	if (plenum_drill_is_number(from) != plenum_drill_is_number(to))
 		return plenum_error(PLENUM_EINPUT,
 		                    "drill list '%s': the range '%s' mixes a number drill and a metric "

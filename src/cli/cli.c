@@ -89,6 +89,35 @@ int cli_uint(const char *cmd, const char *opt, const char *text, unsigned long l
 	return 0;
 }
 
+int cli_drill_option(const char *cmd, int is_max, const char *text, cli_drill_choice *c)
+{
+	if (!is_max) {
+		if (plenum_drill_set_parse(&c->drills, text) < 0) {
+			cli_error("--drills: %s", plenum_error_message());
+			return CLI_FAIL;
+		}
+		c->has_drills = 1;
+		return CLI_OK;
+	}
+	unsigned long long k;
+	if (cli_uint(cmd, "--max-drills", text, PLENUM_DRILL_CODE_MAX, &k))
+		return CLI_USAGE;
+	if (k == 0) {
+		cli_error("--max-drills 0: a layout needs at least one drill; give 1 or more");
+		return CLI_FAIL;
+	}
+	c->max_drills = (int)k;
+	return CLI_OK;
+}
+
+void cli_apply_drills(const cli_drill_choice *c, plenum_design *d)
+{
+	if (c->has_drills)
+		d->drills = c->drills;
+	if (c->max_drills)
+		d->max_drills = c->max_drills;
+}
+
 int cli_seed(const char *cmd, const char *text, uint64_t *out)
 {
 	unsigned long long v;

@@ -36,6 +36,28 @@ int cli_uint(const char *cmd, const char *opt, const char *text, unsigned long l
 int cli_seed(const char *cmd, const char *text, uint64_t *out);
 int cli_number(const char *cmd, const char *opt, const char *text, double *out);
 
+/* --drills LIST and --max-drills K of random and optimise: the drills a
+ * maker owns and how many distinct ones a layout may use. */
+typedef struct {
+	int has_drills;
+	plenum_drill_set drills;
+	int max_drills; /* 0: not given */
+} cli_drill_choice;
+#define CLI_DRILL_CHOICE_INIT {.has_drills = 0, .drills = {.count = 0}, .max_drills = 0}
+#define CLI_DRILLS_HELP                                                                 \
+	"  --drills LIST          the drills you own, which holes may take: number\n"      \
+	"                         drills and metric drills in 0.1 mm steps, listed or\n"   \
+	"                         as ranges, e.g. #40,#35,#30,#25 or #40-#25 or\n"         \
+	"                         2.0mm-3.5mm (default: the design's list)\n"             \
+	"  --max-drills K         at most K distinct drills in the layout, each a tool\n"  \
+	"                         change (default: the design's, else no limit)\n"
+/* Parses --drills (is_max 0) or --max-drills (1) into c.  Returns CLI_OK,
+ * CLI_FAIL for an unknown drill or a count of 0 (the message printed), or
+ * CLI_USAGE for a count that is no number. */
+int cli_drill_option(const char *cmd, int is_max, const char *text, cli_drill_choice *c);
+/* Puts the choice into d (before d is validated). */
+void cli_apply_drills(const cli_drill_choice *c, plenum_design *d);
+
 /* --svg-origin, taken from the arguments of any command by main(). */
 extern int cli_has_svg_origin;
 extern double cli_svg_origin_x, cli_svg_origin_y; /* m */

@@ -19,13 +19,14 @@ static void help(void)
 	printf("usage: plenum optimise [DESIGN] [-n COUNT] [--algorithm NAME] [--evals N]\n"
 	       "                       [--time DUR] [--seed N] [--threads N] [--releases K]\n"
 	       "                       [--duration DUR] [--polish NAME] [--log FILE.tsv]\n"
-	       "                       [--resume FILE] [--quiet] -o OUT\n\n"
-	       "Searches hole positions and number drills for the highest chaotic coverage J\n"
+	       "                       [--drills LIST] [--max-drills K] [--resume FILE]\n"
+	       "                       [--quiet] -o OUT\n\n"
+	       "Searches hole positions and drills for the highest chaotic coverage J\n"
 	       "(as `plenum evaluate` scores it) and writes the best design to OUT (.xml, or\n"
 	       "-o - for standard output), with its provenance: algorithm, evaluations,\n"
 	       "seed, J on the search's release set and on a held-out set, releases and\n"
 	       "duration.  Drills are relaxed to a continuous size index during the search,\n"
-	       "rounded to the allowed number drills, then the positions are polished with\n"
+	       "rounded to the allowed drills, then the positions are polished with\n"
 	       "the drills fixed.  Candidates that break the spacing or leave the region are\n"
 	       "never simulated.  The written design always passes `plenum check`.\n\n"
 	       "  DESIGN                 sheet, region, spacing, drill range and physics, and\n"
@@ -49,6 +50,7 @@ static void help(void)
 	       "  --duration DUR         simulated time per release (default %gs)\n"
 	       "  --polish NAME          local algorithm of the polish and of MLSL's local\n"
 	       "                         searches: sbplx, cobyla or bobyqa (default sbplx)\n"
+	       "%s"
 	       "  --log FILE.tsv         one line per evaluation: eval, J, best, seconds\n"
 	       "  --resume FILE          continue from a design an earlier run wrote: its holes\n"
 	       "                         are the start, its provenance gives the evaluations\n"
@@ -61,7 +63,7 @@ static void help(void)
 	       "re-scored on a held-out set (stream 1) and both J values are printed.\n"
 	       "SIGINT or SIGTERM stops the search, writes the best design and exits 0.\n"
 	       "Exits 1 at once, saying how many fit, when COUNT holes cannot keep the spacing.\n",
-	       PLENUM_OPT_EVALUATIONS, PLENUM_EVAL_RELEASES, PLENUM_EVAL_DURATION);
+	       PLENUM_OPT_EVALUATIONS, PLENUM_EVAL_RELEASES, PLENUM_EVAL_DURATION, CLI_DRILLS_HELP);
 }
 
 static double now_s(void)
@@ -193,6 +195,8 @@ int cmd_optimise(int argc, char **argv)
 		{"polish", required_argument, NULL, 'p'},
 		{"log", required_argument, NULL, 'l'},
 		{"resume", required_argument, NULL, 'r'},
+		{"drills", required_argument, NULL, 'D'},
+		{"max-drills", required_argument, NULL, 'K'},
 		{"quiet", no_argument, NULL, 'q'},
 		{"output", required_argument, NULL, 'o'},
 		{"help", no_argument, NULL, 'h'},
@@ -202,7 +206,8 @@ int cmd_optimise(int argc, char **argv)
 	const char *out = NULL, *log = NULL, *resume = NULL, *path = NULL;
 	int quiet = 0, has_alg = 0, has_seed = 0, has_releases = 0, has_duration = 0;
 	double time_limit = 0;
-	int c;
+	cli_drill_choice dc = CLI_DRILL_CHOICE_INIT;
+	int c, ds;
 	optind = 1;
 	opterr = 0;
 	while ((c = getopt_long(argc, argv, ":n:o:h", opts, NULL)) != -1) {
@@ -259,6 +264,11 @@ int cmd_optimise(int argc, char **argv)
 			if (cli_qty("optimise", "--duration", optarg, PLENUM_QTY_DURATION, &oo.eval.duration))
 				return CLI_USAGE;
 			has_duration = 1;
+			break;
+		case 'D':
+		case 'K':
+			if ((ds = cli_drill_option("optimise", c == 'K', optarg, &dc)) != CLI_OK)
+				return ds;
 			break;
 		case 'l': log = optarg; break;
 		case 'r': resume = optarg; break;
@@ -323,6 +333,7 @@ int cmd_optimise(int argc, char **argv)
 				oo.eval.duration = p->duration;
 		}
 	}
+	cli_apply_drills(&dc, &d);
 	st.out = out;
 	st.checkpoints = strcmp(out, "-") != 0;
 	st.live = !quiet && cli_stderr_is_tty();

@@ -7,10 +7,11 @@
 static void help(void)
 {
 	printf("usage: plenum random [-n COUNT] [--seed N] [--base DESIGN]\n"
-	       "                     [--min-spacing LEN] [--attempts N] [--format xml|tsv]\n"
-	       "                     -o OUT\n\n"
+	       "                     [--min-spacing LEN] [--drills LIST] [--max-drills K]\n"
+	       "                     [--attempts N] [--format xml|tsv] -o OUT\n\n"
 	       "Places COUNT holes uniformly over the array region by rejection sampling\n"
-	       "under the spacing rule, with drills uniform over the allowed range, and\n"
+	       "under the spacing rule, with drills uniform over the allowed drills (or\n"
+	       "over K of them, chosen by the seed, with --max-drills K), and\n"
 	       "writes the design to OUT (.xml or .tsv; -o - writes XML to standard\n"
 	       "output).\n\n"
 	       "  -n, --count COUNT    number of holes (default 20)\n"
@@ -21,11 +22,13 @@ static void help(void)
 	       "                       4 in patch, 0.4 in spacing)\n"
 	       "  --min-spacing LEN    centre-to-centre spacing, e.g. 0.4in or 10mm\n"
 	       "                       (default: the base design's)\n"
+	       "%s"
 	       "  --attempts N         candidate positions to try in all (default 1000 per\n"
 	       "                       hole)\n"
 	       "  --format FMT         xml or tsv (default: from OUT's extension)\n"
 	       "  -o, --output OUT     where to write the design\n\n"
-	       "Exits 1 saying how many holes fitted when COUNT cannot be placed.\n");
+	       "Exits 1 saying how many holes fitted when COUNT cannot be placed.\n",
+	       CLI_DRILLS_HELP);
 }
 
 int cmd_random(int argc, char **argv)
@@ -36,6 +39,8 @@ int cmd_random(int argc, char **argv)
 		{"base", required_argument, NULL, 'b'},
 		{"min-spacing", required_argument, NULL, 'm'},
 		{"attempts", required_argument, NULL, 'a'},
+		{"drills", required_argument, NULL, 'D'},
+		{"max-drills", required_argument, NULL, 'K'},
 		{"format", required_argument, NULL, 'f'},
 		{"output", required_argument, NULL, 'o'},
 		{"help", no_argument, NULL, 'h'},
@@ -45,7 +50,8 @@ int cmd_random(int argc, char **argv)
 	const char *base = NULL, *out = NULL;
 	double spacing = -1;
 	plenum_format fmt = PLENUM_FORMAT_AUTO;
-	int c;
+	cli_drill_choice dc = CLI_DRILL_CHOICE_INIT;
+	int c, st;
 	optind = 1;
 	opterr = 0;
 	while ((c = getopt_long(argc, argv, ":n:o:h", opts, NULL)) != -1) {
@@ -72,6 +78,11 @@ int cmd_random(int argc, char **argv)
 		case 'f':
 			if (plenum_format_from_string(&fmt, optarg) < 0 || fmt == PLENUM_FORMAT_SVG)
 				return cli_usage("random", "--format: use xml or tsv");
+			break;
+		case 'D':
+		case 'K':
+			if ((st = cli_drill_option("random", c == 'K', optarg, &dc)) != CLI_OK)
+				return st;
 			break;
 		case 'o': out = optarg; break;
 		case 'h': help(); return CLI_OK;
@@ -103,6 +114,7 @@ int cmd_random(int argc, char **argv)
 	}
 	if (spacing >= 0)
 		d.min_spacing = spacing;
+	cli_apply_drills(&dc, &d);
 	/* A layout over parameters that make no sense would not be valid. */
 	plenum_design_clear_holes(&d);
 	plenum_violations v = PLENUM_VIOLATIONS_INIT;
