@@ -175,6 +175,100 @@ static void test_two_nearest(void)
 	}
 }
 
+static void test_metric_drills(void)
+{
+	int c = -7;
+	char name[PLENUM_DRILL_NAME_MAX];
+	CHECK_EQ_INT(plenum_drill_parse(&c, "2.5mm"), 0);
+	CHECK_EQ_INT(c, 125);
+	CHECK(plenum_drill_is_metric(c) && !plenum_drill_is_number(c));
+	CHECK_NEAR(plenum_drill_diameter(c), 0.0025, 1e-18);
+	CHECK_NEAR(plenum_drill_inches(c), 2.5 / 25.4, 1e-15);
+	CHECK_STR(plenum_drill_name(name, sizeof name, c), "2.5mm");
+	CHECK_EQ_INT(plenum_drill_parse(&c, "3mm"), 0);
+	CHECK_EQ_INT(c, 130);
+	CHECK_STR(plenum_drill_name(name, sizeof name, c), "3.0mm");
+	CHECK_EQ_INT(plenum_drill_parse(&c, " 0.1 mm "), 0);
+	CHECK_EQ_INT(c, PLENUM_DRILL_METRIC_MIN);
+	CHECK_EQ_INT(plenum_drill_parse(&c, "15.50mm"), 0);
+	CHECK_EQ_INT(c, PLENUM_DRILL_METRIC_MAX);
+	CHECK_STR(plenum_drill_name(name, sizeof name, 40), "#40");
+	CHECK_STR(plenum_drill_name(name, sizeof name, 97), "#?97");
+	/* every metric code is distinct in diameter from every number drill */
+	for (int m = PLENUM_DRILL_METRIC_MIN; m <= PLENUM_DRILL_METRIC_MAX; m++) {
+		CHECK_EQ_INT(plenum_drill_parse(&c, plenum_drill_name(name, sizeof name, m)), 0);
+		CHECK_EQ_INT(c, m);
+		for (int n = 1; n <= 80; n++)
+			CHECK(plenum_drill_diameter(m) != plenum_drill_diameter(n));
+	}
+	const char *bad[] = {"2.55mm", "0mm", "15.6mm", "16mm", "2.5", "2.5in", "2.5 cm", "mm", ".mm",
+	                     "-2.5mm", "2.5mmm", "1e1mm", "99999999999999999999mm"};
+	for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
+		c = -7;
+		CHECK_MSG(plenum_drill_parse(&c, bad[i]) == PLENUM_EINPUT, "'%s' accepted", bad[i]);
+		CHECK_EQ_INT(c, -7);
+	}
+	CHECK_EQ_INT(plenum_drill_parse(&c, "2.55mm"), PLENUM_EINPUT);
+	CHECK_CONTAINS(plenum_error_message(), "the nearest are 2.5mm and 2.6mm");
+	/* unknown codes have no size */
+	CHECK(plenum_drill_diameter(100) == 0 && plenum_drill_diameter(256) == 0);
+}
+
+static void test_drill_sets(void)
+{
+	plenum_drill_set s;
+	char text[1024];
+	CHECK_EQ_INT(plenum_drill_set_parse(&s, "#40-#25"), 0);
+	CHECK_EQ_INT((int)s.count, 16);
+	CHECK_EQ_INT(s.code[0], 25);
+	CHECK_EQ_INT(plenum_drill_set_format(text, sizeof text, &s), 0);
+	CHECK_STR(text, "#40-#25");
+	CHECK_EQ_INT(plenum_drill_set_parse(&s, "#25-#40"), 0);
+	CHECK_EQ_INT(plenum_drill_set_format(text, sizeof text, &s), 0);
+	CHECK_STR(text, "#40-#25");
+	CHECK_EQ_INT(plenum_drill_set_parse(&s, " #40, #35 ,#30,#25,#35"), 0);
+	CHECK_EQ_INT((int)s.count, 4);
+	CHECK_EQ_INT(plenum_drill_set_format(text, sizeof text, &s), 0);
+	CHECK_STR(text, "#40,#35,#30,#25");
+	CHECK(plenum_drill_set_contains(&s, 35) && !plenum_drill_set_contains(&s, 36));
+	CHECK_EQ_INT(plenum_drill_set_parse(&s, "3.0mm-2.0mm,#39,#40,2.5mm"), 0);
+	CHECK_EQ_INT((int)s.count, 13);
+	CHECK_EQ_INT(plenum_drill_set_format(text, sizeof text, &s), 0);
+	CHECK_STR(text, "#40,#39,2.0mm-3.0mm");
+	/* by diameter: #40 2.489, #39 2.527 and the metric drills between */
+	int by[PLENUM_DRILL_CODE_MAX];
+	CHECK_EQ_INT((int)plenum_drill_set_by_diameter(&s, by), 13);
+	for (size_t i = 1; i < 13; i++)
+		CHECK(plenum_drill_diameter(by[i]) > plenum_drill_diameter(by[i - 1]));
+	CHECK_EQ_INT(by[5], 40);
+	CHECK_EQ_INT(by[6], 125);
+	CHECK_EQ_INT(by[7], 39);
+	double dist;
+	CHECK_EQ_INT(plenum_drill_set_nearest(&s, 0.00252, &dist), 39);
+	CHECK_NEAR(dist, 0.0995 * 0.0254 - 0.00252, 1e-12);
+	/* the whole table formats within 1024 bytes and parses back */
+	plenum_drill_set all, back;
+	plenum_drill_set_clear(&all);
+	for (int c = 1; c <= PLENUM_DRILL_CODE_MAX; c++)
+		if (plenum_drill_is_known(c))
+			CHECK_EQ_INT(plenum_drill_set_add(&all, c), 0);
+	CHECK_EQ_INT((int)all.count, 80 + 155);
+	CHECK_EQ_INT(plenum_drill_set_format(text, sizeof text, &all), 0);
+	CHECK_STR(text, "#80-#1,0.1mm-15.5mm");
+	CHECK_EQ_INT(plenum_drill_set_parse(&back, text), 0);
+	CHECK_EQ_INT((int)back.count, (int)all.count);
+	CHECK_EQ_INT(plenum_drill_set_add(&all, 97), PLENUM_EINPUT);
+	/* a failed parse leaves the set as it was */
+	const char *bad[] = {"", ",", "#40,", "#40-", "-#40", "#40-#25-#20", "#40-2.5mm", "#40-#81",
+	                     "#40;#30", "2.55mm-2.58mm"};
+	for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
+		CHECK_MSG(plenum_drill_set_parse(&s, bad[i]) == PLENUM_EINPUT, "'%s' accepted", bad[i]);
+		CHECK_EQ_INT((int)s.count, 13);
+	}
+	char tiny[8];
+	CHECK_EQ_INT(plenum_drill_set_format(tiny, sizeof tiny, &all), PLENUM_EINPUT);
+}
+
 int main(void)
 {
 	RUN(test_table_matches_standard);
@@ -184,5 +278,7 @@ int main(void)
 	RUN(test_parse_bad_names);
 	RUN(test_nearest_by_diameter);
 	RUN(test_two_nearest);
+	RUN(test_metric_drills);
+	RUN(test_drill_sets);
 	return HARNESS_END();
 }
