@@ -18,6 +18,7 @@
 #include "plenum/drill.h"
 #include "plenum/design.h"
 #include "plenum/design_io.h"
+#include "plenum/export.h"
 #include "plenum/rng.h"
 #include "plenum/random.h"
 #include "plenum/optimise.h"

@@ -13,6 +13,7 @@ int cmd_evaluate(int argc, char **argv);
 int cmd_optimise(int argc, char **argv);
 int cmd_template(int argc, char **argv);
 int cmd_gcode(int argc, char **argv);
+int cmd_export(int argc, char **argv);
 int cmd_report(int argc, char **argv);
 int cmd_track(int argc, char **argv);
 
@@ -25,6 +26,7 @@ const cli_command cli_commands[] = {
 	{"optimise", cmd_optimise, "search hole positions and drills for the highest J"},
 	{"template", cmd_template, "the 1:1 drilling template: pdf, svg, png"},
 	{"gcode", cmd_gcode, "CNC drilling program (linuxcnc, grbl, generic)"},
+	{"export", cmd_export, "the holes for other CAM: dxf, excellon, svg, csv"},
 	{"report", cmd_report, "a PDF of the paper's analyses for a design or a tracked run"},
 	{"track", cmd_track, "tip positions from video frames (PGM)"},
 	{NULL, NULL, NULL}
