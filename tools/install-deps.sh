@@ -1,7 +1,7 @@
 #!/bin/sh
 # install-deps.sh build|test: installs what plenum needs from Debian's
-# packages (and, for the tests, LinuxCNC's rs274 and the npm package
-# gcode-toolpath) when it is missing.  Needs root for apt-get; otherwise it
+# packages (and, for the tests, LinuxCNC's rs274, the npm packages
+# gcode-toolpath and @tracespace/parser) when it is missing.  Needs root for apt-get; otherwise it
 # names the packages to install.
 set -eu
 mode=${1:-build}
@@ -43,6 +43,12 @@ test)
 		deb=${pair#*:}
 		command -v "$cmd" >/dev/null 2>&1 || case " $need " in *" $deb "*) ;; *) add "$deb" ;; esac
 	done
+	# the readers of `plenum export`'s files: ezdxf (DXF), gerbv (Excellon),
+	# Inkscape (the holes-only SVG)
+	/usr/bin/python3 -c 'import ezdxf' >/dev/null 2>&1 || add python3-ezdxf
+	for pair in gerbv:gerbv inkscape:inkscape; do
+		command -v "${pair%%:*}" >/dev/null 2>&1 || add "${pair#*:}"
+	done
 	# de_DE.UTF-8 for the locale test (generated with localedef from these sources).
 	[ -f /usr/share/i18n/locales/de_DE ] || add locales
 	# libFuzzer and the sanitizers' runtime come with clang's runtime package.
@@ -50,6 +56,17 @@ test)
 		|| add libclang-rt-dev
 	[ -z "$need" ] || apt_install $need
 	sh "$root/tools/install-gcode-tools.sh"
+	# @tracespace/parser reads Excellon files into a syntax tree, with the
+	# numbers as written (gerbv rounds them when it re-exports)
+	tracespace_version=5.0.0-next.0
+	tdir=$root/build/tools/tracespace
+	if ! grep -q "\"version\": \"$tracespace_version\"" \
+		"$tdir/node_modules/@tracespace/parser/package.json" 2>/dev/null; then
+		echo "plenum: installing @tracespace/parser@$tracespace_version" >&2
+		mkdir -p "$tdir"
+		npm install --silent --no-audit --no-fund --prefix "$tdir" \
+			"@tracespace/parser@$tracespace_version" >&2
+	fi
 	;;
 *)
 	echo "usage: install-deps.sh build|test" >&2
