@@ -23,7 +23,9 @@
 #define INCH PLENUM_INCH
 #define PT_PER_M (72.0 / 0.0254)
 
-#define MARGIN (8 * MM)        /* page edge to anything drawn */
+#define MARGIN_MIN (2 * MM)    /* --margin: page edge to anything drawn */
+#define MARGIN_MAX (60 * MM)
+#define TILE_RULER (15 * MM)   /* the band at the foot of a tile: its cm and in ruler */
 #define GAP (4 * MM)           /* between blocks */
 #define FRAME (1.5 * MM)       /* around the sheet outline */
 #define HEADER (9 * MM)        /* tile label lines at the top of a tile page */
@@ -740,6 +742,13 @@ static void title_lines(layout *L, const char *pages_line)
 		fmt(b, sizeof b, "%s%s", j, rest);
 		add_title(L, FS_TEXT, 0, 0, b);
 	}
+	/* The recommended valve setting, when the caller has one: it follows
+	 * from the physics of the operating point, which the template leaves
+	 * to its caller. */
+	if (L->o.valve_setting && L->o.valve_setting[0]) {
+		fmt(b, sizeof b, "Valve: %s", L->o.valve_setting);
+		add_title(L, FS_TEXT, 1, 0, b);
+	}
 	fmt(b, sizeof b, "Date %s    plenum %s", L->date[0] ? L->date : "not recorded", PLENUM_VERSION);
 	add_title(L, FS_TEXT, 0, 0, b);
 	if (pages_line)
@@ -931,6 +940,22 @@ static int place_y_ruler(layout *L, size_t page, double x, double y, double leng
 	return add_ruler(L, page, x, y + 1 * MM + 4 * INCH, 1, length);
 }
 
+/* The ruler at the foot of every tile, so that a reprinted tile can be
+ * checked on its own: 10 cm with its ticks up and 4 in with its ticks
+ * down, on one baseline. */
+static int tile_rulers(layout *L, size_t page)
+{
+	const plenum_template_page *pg = &L->plan.pages[page];
+	double half0 = text_width(L->m, "0", FS_RULER, 0) / 2 + 0.3 * MM;
+	double x = L->o.margin + half0, y = pg->height - L->o.margin - TILE_RULER / 2;
+	int rc = add_ruler(L, page, x, y, 0, 100 * MM);
+	if (rc >= 0)
+		rc = add_ruler(L, page, x, y, 0, 4 * INCH);
+	if (rc >= 0)
+		L->plan.rulers[L->plan.nrulers - 1].ny = 1;
+	return rc;
+}
+
 /* ---- page arrangements ---- */
 
 typedef struct {
@@ -948,7 +973,7 @@ static int try_single(layout *L, double W, double H, plenum_page_kind kind, int 
 {
 	rect C = L->canvas;
 	double cl = W / 2 + C.x0, cr = W / 2 + C.x1, ct = H / 2 - C.y1, cb = H / 2 - C.y0;
-	if (cl < MARGIN || cr > W - MARGIN || ct < MARGIN || cb > H - MARGIN)
+	if (cl < L->o.margin || cr > W - L->o.margin || ct < L->o.margin || cb > H - L->o.margin)
 		return 0;
 	if (!with_key) {
 		if (!commit)
@@ -961,10 +986,10 @@ static int try_single(layout *L, double W, double H, plenum_page_kind kind, int 
 		L->plan.pages[pg].origin_y = H / 2;
 		return 1;
 	}
-	band top = {MARGIN, MARGIN, W - MARGIN, ct - GAP};
-	band bottom = {MARGIN, cb + GAP, W - MARGIN, H - MARGIN};
-	band left = {MARGIN, ct, cl - GAP, cb};
-	band right = {cr + GAP, ct, W - MARGIN, cb};
+	band top = {L->o.margin, L->o.margin, W - L->o.margin, ct - GAP};
+	band bottom = {L->o.margin, cb + GAP, W - L->o.margin, H - L->o.margin};
+	band left = {L->o.margin, ct, cl - GAP, cb};
+	band right = {cr + GAP, ct, W - L->o.margin, cb};
 
 	for (int ys = 0; ys < 3; ys++) {
 		/* the vertical rulers: both left, one each side, or beside the legend */
@@ -1061,8 +1086,8 @@ static int compact_page(layout *L, plenum_page_kind kind)
 {
 	rect C = L->canvas;
 	double cw = 2 * fmax(-C.x0, C.x1), ch = 2 * fmax(-C.y0, C.y1);
-	double W = fmax(cw + 2 * (MARGIN + GAP + L->ry_w), TB_MAX + GAP + L->rx_w + 2 * MARGIN);
-	size_t cols = (size_t)((W - 2 * MARGIN + GAP) / (L->l_w + GAP));
+	double W = fmax(cw + 2 * (L->o.margin + GAP + L->ry_w), TB_MAX + GAP + L->rx_w + 2 * L->o.margin);
+	size_t cols = (size_t)((W - 2 * L->o.margin + GAP) / (L->l_w + GAP));
 	if (cols < 1)
 		cols = 1;
 	double top = fmax(L->tb_h, L->rx_h), bottom = legend_height(L, cols);
@@ -1070,7 +1095,7 @@ static int compact_page(layout *L, plenum_page_kind kind)
 		W += 2 * (L->ry_w + GAP);
 		bottom = fmax(bottom, L->ry_h);
 	}
-	double H = ch + 2 * (GAP + MARGIN + fmax(top, bottom));
+	double H = ch + 2 * (GAP + L->o.margin + fmax(top, bottom));
 	W = ceil(W / MM + 1) * MM;
 	H = ceil(H / MM + 1) * MM;
 	for (int k = 0; k < 40; k++) {
@@ -1230,7 +1255,7 @@ static int tile_axes(layout *L, double W, double H, tiling *t, double *xs, doubl
 	span *s = malloc(n * sizeof *s);
 	if (!s)
 		return oom();
-	double cw = W - 2 * MARGIN, ch = H - 2 * MARGIN - HEADER;
+	double cw = W - 2 * L->o.margin, ch = H - 2 * L->o.margin - HEADER - TILE_RULER;
 	t->W = W;
 	t->H = H;
 	t->nx = t->ny = -1;
@@ -1339,9 +1364,9 @@ static int key_pages(layout *L, double W, double H, int map)
 	int rc = add_page(L, PLENUM_PAGE_KEY, W, H, &pg);
 	if (rc < 0)
 		return rc;
-	double y = MARGIN, x = MARGIN;
-	if (W - 2 * MARGIN < fmax(fmax(TB_MAX, L->rx_w), L->l_w) ||
-	    H - 2 * MARGIN < L->tb_h + L->rx_h + L->ry_h + 3 * GAP + L->l_head + L->l_row)
+	double y = L->o.margin, x = L->o.margin;
+	if (W - 2 * L->o.margin < fmax(fmax(TB_MAX, L->rx_w), L->l_w) ||
+	    H - 2 * L->o.margin < L->tb_h + L->rx_h + L->ry_h + 3 * GAP + L->l_head + L->l_row)
 		return plenum_error(PLENUM_EINPUT, "%s is too small for the template's key (title, "
 		                    "rulers and legend); use at least 140 mm x 220 mm", L->paper_name);
 	L->have_title = 1;
@@ -1356,7 +1381,7 @@ static int key_pages(layout *L, double W, double H, int map)
 	    (rc = place_y_ruler(L, pg, x + L->ry_w + GAP, y, 4 * INCH)) < 0)
 		return rc;
 	double right = x + 2 * L->ry_w + 3 * GAP;
-	if (map && W - MARGIN - right >= 30 * MM) {
+	if (map && W - L->o.margin - right >= 30 * MM) {
 		L->have_map = 1;
 		L->map_page = pg;
 		L->map_x = right;
@@ -1364,14 +1389,14 @@ static int key_pages(layout *L, double W, double H, int map)
 	}
 	y += L->ry_h + GAP;
 	size_t n = legend_count(L), first = 0;
-	size_t cols = (size_t)((W - 2 * MARGIN + GAP) / (L->l_w + GAP));
+	size_t cols = (size_t)((W - 2 * L->o.margin + GAP) / (L->l_w + GAP));
 	while (first < n) {
-		double room = H - MARGIN - y;
+		double room = H - L->o.margin - y;
 		size_t per = room >= L->l_head + L->l_row ? (size_t)((room - L->l_head) / L->l_row) : 0;
 		if (per == 0) {
 			if ((rc = add_page(L, PLENUM_PAGE_KEY, W, H, &pg)) < 0)
 				return rc;
-			y = MARGIN;
+			y = L->o.margin;
 			continue;
 		}
 		for (size_t c = 0; c < cols && first < n; c++) {
@@ -1428,6 +1453,14 @@ static int tiled_pages(layout *L)
 	xs[best] = ys[best] = NULL;
 	L->tile_w = t[best].W;
 	L->tile_h = t[best].H;
+	if (L->tile_w - 2 * L->o.margin < L->rh_w) {
+		rc = plenum_error(PLENUM_EINPUT,
+		                  "a tile of %s is %.1f mm wide inside its %.1f mm margins: too narrow for "
+		                  "its %.1f mm ruler; use a smaller --margin or a larger --paper",
+		                  L->paper_name, (L->tile_w - 2 * L->o.margin) / MM, L->o.margin / MM,
+		                  L->rh_w / MM);
+		goto done;
+	}
 	int cols = (int)L->nxs + 1, rows = (int)L->nys + 1;
 	L->plan.rows = rows;
 	L->plan.cols = cols;
@@ -1454,8 +1487,10 @@ static int tiled_pages(layout *L)
 			p->x1 = c == cols - 1 ? C.x1 : L->xs[c] + OVERLAP_HALF;
 			p->y0 = j == 0 ? C.y0 : L->ys[j - 1] - OVERLAP_HALF;
 			p->y1 = j == rows - 1 ? C.y1 : L->ys[j] + OVERLAP_HALF;
-			p->origin_x = MARGIN - p->x0;
-			p->origin_y = MARGIN + HEADER + p->y1;
+			p->origin_x = L->o.margin - p->x0;
+			p->origin_y = L->o.margin + HEADER + p->y1;
+			if ((rc = tile_rulers(L, pg)) < 0)
+				goto done;
 		}
 	}
 	for (size_t k = 0; k < L->nxs && rc >= 0; k++)
@@ -1534,6 +1569,9 @@ static int make_layout(layout *L, const plenum_design *d, const plenum_template_
 		return plenum_error(PLENUM_EINPUT, "a PNG's resolution must lie between 10 and 4800 dpi");
 	if ((unsigned)L->o.paper > PLENUM_PAPER_CUSTOM)
 		return plenum_error(PLENUM_EINPUT, "unknown paper");
+	if (!(L->o.margin >= MARGIN_MIN && L->o.margin <= MARGIN_MAX))
+		return plenum_error(PLENUM_EINPUT, "the page margin must lie between 2 mm and 60 mm (it is %g mm)",
+		                    L->o.margin / MM);
 	if (L->o.paper != PLENUM_PAPER_CUSTOM)
 		plenum_paper_size(L->o.paper, &L->o.paper_width, &L->o.paper_height);
 	if (!(L->o.paper_width >= PAPER_SIDE_MIN && L->o.paper_width <= PAPER_SIDE_MAX &&
@@ -2030,6 +2068,9 @@ static void draw_ruler(const layout *L, cairo_t *cr, const plenum_template_ruler
 	int inch = r->length > 0.1;
 	int steps = inch ? 64 : 100;
 	double step = r->length / steps;
+	/* a tile's rulers share a baseline, the inch ticks below it */
+	int tile = L->plan.pages[r->page].kind == PLENUM_PAGE_TILE;
+	double below = r->ny > 0 ? L->digit_h * FS_RULER : 0;
 	char b[16];
 	ink(cr, 0);
 	cairo_set_line_width(cr, W_THIN);
@@ -2045,17 +2086,19 @@ static void draw_ruler(const layout *L, cairo_t *cr, const plenum_template_ruler
 		double x = r->x + r->dx * step * k, y = r->y + r->dy * step * k;
 		line(cr, x, y, x + r->nx * len, y + r->ny * len);
 		if (len == r->long_tick) {
-			fmt(b, sizeof b, "%d", inch ? k / 16 : k);
+			fmt(b, sizeof b, "%d", inch ? k / 16 : tile ? k / 10 : k);
 			double off = r->long_tick + 0.8 * MM;
 			if (r->nx != 0)
 				text(L, cr, x + r->nx * off, y + L->digit_h * FS_RULER / 2, b, FS_RULER, 0, 0);
 			else
-				text(L, cr, x, y + r->ny * off, b, FS_RULER, 0, 1);
+				text(L, cr, x, y + r->ny * off + below, b, FS_RULER, 0, 1);
 		}
 	}
-	const char *cap = inch ? "4 in" : "100 mm";
+	const char *cap = tile ? (inch ? "in" : "cm") : inch ? "4 in" : "100 mm";
 	if (r->nx != 0)
 		text(L, cr, r->x, r->y + 3.6 * MM, cap, FS_RULER, 1, 0);
+	else if (tile)
+		text(L, cr, r->x + 4 * INCH + 3 * MM, r->y + r->ny * 1.2 * MM + below, cap, FS_RULER, 1, 0);
 	else
 		text(L, cr, r->x + r->length + 3 * MM, r->y, cap, FS_RULER, 1, 0);
 }
@@ -2110,7 +2153,7 @@ static void draw_legend(const layout *L, cairo_t *cr, const legend_part *lp)
 static void draw_map(const layout *L, cairo_t *cr)
 {
 	rect C = L->canvas;
-	double avail_w = fmin(MAP_W, L->plan.pages[L->map_page].width - MARGIN - L->map_x);
+	double avail_w = fmin(MAP_W, L->plan.pages[L->map_page].width - L->o.margin - L->map_x);
 	double top = L->map_y + FS_TEXT * LEAD;
 	double s = fmin(avail_w / (C.x1 - C.x0), (MAP_H - FS_TEXT * LEAD) / (C.y1 - C.y0));
 	double ox = L->map_x - C.x0 * s, oy = top + C.y1 * s;
@@ -2168,8 +2211,8 @@ static void draw_tile_header(const layout *L, cairo_t *cr, size_t page)
 	    pg->row + 1, L->plan.rows, pg->col + 1, L->plan.cols, around, page + 1, L->plan.npages,
 	    L->d->name);
 	ink(cr, 0);
-	text(L, cr, MARGIN, MARGIN + FS_TEXT, b, FS_TEXT, 1, 0);
-	text(L, cr, MARGIN, MARGIN + FS_TEXT * (1 + LEAD),
+	text(L, cr, L->o.margin, L->o.margin + FS_TEXT, b, FS_TEXT, 1, 0);
+	text(L, cr, L->o.margin, L->o.margin + FS_TEXT * (1 + LEAD),
 	     "Print at 100 % (Actual size). Measure both rulers before drilling.", FS_TEXT, 0, 0);
 }
 

@@ -63,9 +63,18 @@ typedef struct {
 	double dpi;                    /* PNG pixels per inch, 600; 10 to 4800 */
 	int force;                     /* 1: draw an invalid design, faults in red; 0: refuse it */
 	int64_t source_date_epoch;     /* s since 1970 UTC, the date when the design has none; -1 none */
+	/* m, from each page edge to anything drawn, 8 mm; 2 to 60 mm, for
+	 * printers with wide unprintable edges */
+	double margin;
+	/* A line for the key page saying the recommended valve setting, or
+	 * NULL for none.  The template draws what it is given and computes
+	 * nothing: the setting comes from the physics of the operating point. */
+	const char *valve_setting;
 } plenum_template_options;
-#define PLENUM_TEMPLATE_OPTIONS_INIT \
-	{PLENUM_TEMPLATE_PDF, PLENUM_PAPER_LETTER, 0.2159, 0.2794, 0, 600.0, 0, -1}
+#define PLENUM_TEMPLATE_OPTIONS_INIT                                                       \
+	{.format = PLENUM_TEMPLATE_PDF, .paper = PLENUM_PAPER_LETTER, .paper_width = 0.2159,   \
+	 .paper_height = 0.2794, .patch_only = 0, .dpi = 600.0, .force = 0,                    \
+	 .source_date_epoch = -1, .margin = 0.008, .valve_setting = NULL}
 
 /* ---- the page plan ----
  * Page coordinates are metres from the page's top-left corner, y down, as

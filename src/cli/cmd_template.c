@@ -20,7 +20,8 @@ static void help(void)
 	       "PDF pages are the paper size.  A paper that holds the sheet and its key\n"
 	       "gets one page with the sheet centred; otherwise the key comes first and the\n"
 	       "sheet follows at 1:1 in tiles with overlap bands, registration crosshairs\n"
-	       "and tile labels, the seams kept clear of the array so that no hole is cut.\n"
+	       "and tile labels, the seams kept clear of the array so that no hole is cut;\n"
+	       "each tile carries its own ruler, 10 cm above and 4 in below one baseline.\n"
 	       "SVG and PNG are one page: the paper if it holds everything, else a page\n"
 	       "sized to the sheet and its key.  The SVG is sized in mm and carries the\n"
 	       "design, so `plenum convert OUT.svg -o design.xml` gives it back.\n\n"
@@ -31,6 +32,8 @@ static void help(void)
 	       "                      (8.5x11in, 210mmx297mm); default letter\n"
 	       "  --patch-only        only the array, with the sheet centre and the distances\n"
 	       "                      to the sheet edges marked\n"
+	       "  --margin LEN        from each paper edge to anything drawn, 2 mm to 60 mm,\n"
+	       "                      for printers with wide unprintable edges; default 8mm\n"
 	       "  --dpi N             PNG resolution, 10 to 4800 dots per inch; default 600\n"
 	       "  --force             draw an invalid design, its faulty holes and pairs in red\n"
 	       "  -h, --help          show this help\n\n"
@@ -40,7 +43,7 @@ static void help(void)
 	       "rulers before drilling.\n");
 }
 
-enum { OPT_FORMAT = 256, OPT_PAPER, OPT_PATCH, OPT_DPI, OPT_FORCE };
+enum { OPT_FORMAT = 256, OPT_PAPER, OPT_PATCH, OPT_DPI, OPT_FORCE, OPT_MARGIN };
 
 int cmd_template(int argc, char **argv)
 {
@@ -51,6 +54,7 @@ int cmd_template(int argc, char **argv)
 		{"patch-only", no_argument, NULL, OPT_PATCH},
 		{"dpi", required_argument, NULL, OPT_DPI},
 		{"force", no_argument, NULL, OPT_FORCE},
+		{"margin", required_argument, NULL, OPT_MARGIN},
 		{"help", no_argument, NULL, 'h'},
 		{NULL, 0, NULL, 0}
 	};
@@ -90,6 +94,12 @@ int cmd_template(int argc, char **argv)
 			break;
 		case OPT_FORCE:
 			o.force = 1;
+			break;
+		case OPT_MARGIN:
+			if (cli_qty(cmd, "--margin", optarg, PLENUM_QTY_LENGTH, &o.margin))
+				return CLI_USAGE;
+			if (!(o.margin >= 0.002 && o.margin <= 0.060))
+				return cli_usage(cmd, "--margin must lie between 2mm and 60mm");
 			break;
 		case ':':
 			return cli_usage(cmd, "%s needs a value", argv[optind - 1]);

@@ -58,6 +58,7 @@ expect_out "--paper P"
 expect_out "--patch-only"
 expect_out "--dpi N"
 expect_out "--force"
+expect_out "--margin LEN"
 end
 
 begin template_usage_errors
@@ -178,6 +179,31 @@ grep -q "tile pairs 1 laid over" "$T/letter.pix" || fail "the two tiles were not
 pdftotext "$T/let.pdf" "$T/let.txt"
 grep -q "Tile A1 (row 1 of 1, column 1 of 2)" "$T/let.txt" || fail "no tile label"
 grep -q "Tile A2" "$T/let.txt" || fail "no second tile label"
+end
+
+begin template_margin_and_tile_rulers
+# a printer that cannot print within 20 mm of the edge: nothing is drawn
+# there (pixcheck looks at every page within its margin, 8 mm by default),
+# every tile still carries its 10 cm and 4 in ruler, all measured
+run template "$D/default.xml" -o "$T/m20.pdf" --margin 20mm
+expect_status 0
+n=$(pages "$T/m20.pdf")
+[ "${n:-0}" -ge 3 ] || fail "--margin 20mm: $n pages"
+pix m20 --dpi 300 --margin 20 "$D/default.xml" $(raster "$T/m20.pdf" "$T/m20" 300)
+rulers=$(sed -n 's/^rulers \([0-9]*\) checked.*/\1/p' "$T/m20.pix")
+[ "${rulers:-0}" -eq $((4 + 2 * (n - 1))) ] || fail "$rulers rulers measured on $n pages"
+pdftotext "$T/m20.pdf" "$T/m20.txt"
+[ "$(grep -c '^cm$' "$T/m20.txt")" -eq $((n - 1)) ] || fail "not one cm scale per tile"
+for bad in 1mm 61mm 0mm 20 -5mm nan; do
+	run template "$D/default.xml" -o "$T/mbad.pdf" --margin "$bad"
+	expect_status 2
+	expect_no_file "$T/mbad.pdf"
+done
+# a margin too wide for a tile's ruler is refused, not drawn without it
+run template "$D/small.xml" -o "$T/mbad.pdf" --paper 150mmx300mm --margin 22mm
+expect_status 1
+expect_err "too narrow for its"
+expect_no_file "$T/mbad.pdf"
 end
 
 begin template_pdf_a4_legal_tiles

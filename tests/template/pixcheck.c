@@ -5,9 +5,11 @@
  * ring, just inside and just outside it), that each hole is drawn on exactly
  * one page, that the rulers measure 100 mm and 4 in, and that neighbouring
  * tiles' registration crosshairs coincide when the tiles are laid over
- * each other.  Tolerance 0.1 mm throughout.
+ * each other, that every tile carries its rulers, and that nothing is drawn
+ * within the page margin.  Tolerance 0.1 mm throughout.
  *
- * usage: pixcheck [--paper P] [--patch-only] [--format F] [--dpi N] DESIGN PAGE...
+ * usage: pixcheck [--paper P] [--patch-only] [--format F] [--dpi N] [--margin MM]
+ *                 DESIGN PAGE...
  * Exit 0 when every check passes; one line per failure and a summary. */
 #include <math.h>
 #include <png.h>
@@ -272,13 +274,16 @@ int main(int argc, char **argv)
 		} else if (a + 1 < argc && !strcmp(argv[a], "--dpi")) {
 			dpi_given = atof(argv[++a]);
 			o.dpi = dpi_given;
+		} else if (a + 1 < argc && !strcmp(argv[a], "--margin")) {
+			o.margin = atof(argv[++a]) * 1e-3;
 		} else {
 			fprintf(stderr, "pixcheck: unknown option %s\n", argv[a]);
 			return 2;
 		}
 	}
 	if (argc - a < 2) {
-		fprintf(stderr, "usage: pixcheck [--paper P] [--patch-only] [--format F] [--dpi N] DESIGN PAGE...\n");
+		fprintf(stderr, "usage: pixcheck [--paper P] [--patch-only] [--format F] [--dpi N] "
+		                "[--margin MM] DESIGN PAGE...\n");
 		return 2;
 	}
 	plenum_design d;
@@ -330,6 +335,29 @@ int main(int argc, char **argv)
 		if (fabs(im.w - W * s) > 1.01 || fabs(im.h - H * s) > 1.01)
 			failf("%s: %d x %d pixels, expected %.1f x %.1f for a %.2f x %.2f mm page", path, im.w,
 			      im.h, W * s, H * s, W, H);
+		/* nothing within the margin, less a pixel and the tolerance for
+		 * anti-aliasing */
+		{
+			int edge = (int)floor((o.margin * 1e3 - TOL) * s) - 1;
+			long ink = 0;
+			for (int y = 0; y < im.h; y++)
+				for (int x = 0; x < im.w; x++)
+					if ((x < edge || y < edge || x >= im.w - edge || y >= im.h - edge) &&
+					    im.g[(size_t)y * (size_t)im.w + (size_t)x] < 128)
+						ink++;
+			if (ink)
+				failf("page %zu: %ld dark pixels within the %.1f mm margin", p + 1, ink, o.margin * 1e3);
+		}
+		if (pg->kind == PLENUM_PAGE_TILE) {
+			int cm = 0, in = 0;
+			for (size_t k = 0; k < plan.nrulers; k++)
+				if (plan.rulers[k].page == p) {
+					cm += fabs(plan.rulers[k].length - 0.1) < 1e-12;
+					in += fabs(plan.rulers[k].length - 0.1016) < 1e-12;
+				}
+			if (cm != 1 || in != 1)
+				failf("page %zu: a tile with %d cm and %d in rulers", p + 1, cm, in);
+		}
 		/* the drawing's origin: the page centre on single pages (checked
 		 * independently of the plan), the tile's origin otherwise */
 		double ox = pg->origin_x * 1e3, oy = pg->origin_y * 1e3;

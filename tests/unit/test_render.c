@@ -678,6 +678,126 @@ static void test_write_atomic(void)
 	plenum_design_free(&d);
 }
 
+/* Every tile carries a 10 cm and a 4 in ruler on one baseline in the band
+ * at its foot, and nothing of any page comes nearer its edges than the
+ * margin asked for. */
+static void test_tile_rulers_and_margin(void)
+{
+	plenum_design d;
+	load(&d, "designs/default.xml");
+	const char *papers[] = {"letter", "a4"};
+	const double margins[] = {8 * MM, 20 * MM};
+	for (int k = 0; k < 2; k++)
+		for (int m = 0; m < 2; m++) {
+			plenum_template_options o = opts_for(papers[k], PLENUM_TEMPLATE_PDF);
+			o.margin = margins[m];
+			plenum_template_plan p;
+			CHECK_EQ_INT(plenum_template_plan_make(&p, &d, &o), 0);
+			size_t tiles = 0;
+			for (size_t g = 0; g < p.npages; g++) {
+				const plenum_template_page *t = &p.pages[g];
+				size_t cm = 0, in = 0;
+				const plenum_template_ruler *rc = NULL, *ri = NULL;
+				for (size_t r = 0; r < p.nrulers; r++) {
+					const plenum_template_ruler *ru = &p.rulers[r];
+					if (ru->page != g)
+						continue;
+					/* every ruler, key page or tile, inside the margins */
+					double ex = ru->x + ru->dx * ru->length, ey = ru->y + ru->dy * ru->length;
+					CHECK_MSG(fmin(ru->x, ex) >= o.margin && fmax(ru->x, ex) <= t->width - o.margin &&
+					          fmin(ru->y, ey) >= o.margin && fmax(ru->y, ey) <= t->height - o.margin,
+					          "%s, margin %.0f mm: a ruler of page %zu leaves the margins", papers[k],
+					          o.margin / MM, g);
+					if (fabs(ru->length - 0.1) < 1e-12) {
+						cm++;
+						rc = ru;
+					} else if (fabs(ru->length - 4 * IN) < 1e-12) {
+						in++;
+						ri = ru;
+					}
+				}
+				if (t->kind != PLENUM_PAGE_TILE)
+					continue;
+				tiles++;
+				CHECK_MSG(cm == 1 && in == 1, "tile %zu has %zu cm and %zu in rulers", g, cm, in);
+				if (!rc || !ri)
+					continue;
+				/* one baseline, cm ticks up and inch ticks down, both reading right */
+				CHECK(rc->x == ri->x && rc->y == ri->y);
+				CHECK(rc->dx == 1 && rc->dy == 0 && ri->dx == 1 && ri->dy == 0);
+				CHECK(rc->ny < 0 && ri->ny > 0);
+				CHECK_NEAR(rc->major, 10 * MM, 1e-15);
+				CHECK_NEAR(ri->major, IN, 1e-15);
+				/* below the tile's part of the sheet, clear of it by the
+				 * ticks and their numbers, and above the bottom margin */
+				double sheet_bottom = t->origin_y - t->y0;
+				CHECK_MSG(rc->y - 6 * MM >= sheet_bottom, "tile %zu: ruler %.1f mm under the sheet",
+				          g, (rc->y - sheet_bottom) / MM);
+				CHECK(ri->y + 6 * MM <= t->height - o.margin);
+				/* the sheet drawn inside the margins */
+				CHECK(t->origin_x + t->x0 >= o.margin - 1e-12);
+				CHECK(t->origin_x + t->x1 <= t->width - o.margin + 1e-12);
+				CHECK(t->origin_y - t->y1 >= o.margin - 1e-12);
+			}
+			CHECK_MSG(tiles >= 2, "%s, margin %.0f mm: %zu tiles", papers[k], o.margin / MM, tiles);
+			plenum_template_plan_free(&p);
+		}
+	/* a single page keeps the margin too */
+	plenum_template_options o = opts_for("tabloid", PLENUM_TEMPLATE_PDF);
+	o.margin = 10 * MM;
+	plenum_template_plan p;
+	CHECK_EQ_INT(plenum_template_plan_make(&p, &d, &o), 0);
+	CHECK_EQ_INT(p.npages, 1);
+	CHECK_EQ_INT(p.pages[0].kind, PLENUM_PAGE_SINGLE);
+	CHECK(p.pages[0].origin_x - d.sheet.width / 2 >= 10 * MM);
+	CHECK(p.pages[0].origin_y - d.sheet.height / 2 >= 10 * MM);
+	plenum_template_plan_free(&p);
+	/* a margin that leaves no room for the sheet and its key on tabloid
+	 * tiles it instead */
+	o.margin = 30 * MM;
+	CHECK_EQ_INT(plenum_template_plan_make(&p, &d, &o), 0);
+	CHECK(p.npages > 1);
+	plenum_template_plan_free(&p);
+	/* margins out of range, and a tile too narrow for its ruler */
+	const double bad[] = {1.9 * MM, 60.1 * MM, 0, -5 * MM, NAN, INFINITY};
+	for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
+		o = opts_for("letter", PLENUM_TEMPLATE_PDF);
+		o.margin = bad[i];
+		CHECK_EQ_INT(plenum_template_plan_make(&p, &d, &o), PLENUM_EINPUT);
+		CHECK_CONTAINS(plenum_error_message(), "margin");
+		plenum_template_plan_free(&p);
+	}
+	plenum_design_free(&d);
+	load(&d, "designs/small.xml");
+	o = opts_for("150mmx300mm", PLENUM_TEMPLATE_PDF);
+	o.margin = 22 * MM;
+	CHECK_EQ_INT(plenum_template_plan_make(&p, &d, &o), PLENUM_EINPUT);
+	CHECK_CONTAINS(plenum_error_message(), "too narrow for its");
+	plenum_template_plan_free(&p);
+	plenum_design_free(&d);
+}
+
+/* The key page prints the valve setting it is given, and nothing when it
+ * is given none. */
+static void test_valve_setting_hook(void)
+{
+	plenum_design d;
+	load(&d, "designs/default.xml");
+	plenum_template_options o = opts_for("tabloid", PLENUM_TEMPLATE_SVG);
+	plenum_buf none = PLENUM_BUF_INIT, empty = PLENUM_BUF_INIT, given = PLENUM_BUF_INIT;
+	CHECK_EQ_INT(plenum_template_render(&none, &d, &o), 0);
+	o.valve_setting = "";
+	CHECK_EQ_INT(plenum_template_render(&empty, &d, &o), 0);
+	o.valve_setting = "a test line, 3 turns open";
+	CHECK_EQ_INT(plenum_template_render(&given, &d, &o), 0);
+	CHECK(none.len == empty.len && !memcmp(none.data, empty.data, none.len));
+	CHECK(given.len > none.len);
+	plenum_buf_free(&none);
+	plenum_buf_free(&empty);
+	plenum_buf_free(&given);
+	plenum_design_free(&d);
+}
+
 int main(void)
 {
 	RUN(test_paper_names);
@@ -692,6 +812,8 @@ int main(void)
 	RUN(test_svg);
 	RUN(test_png);
 	RUN(test_write_atomic);
+	RUN(test_tile_rulers_and_margin);
+	RUN(test_valve_setting_hook);
 	plenum_plot_release_caches(); /* cairo's font caches, for the leak checkers */
 	return HARNESS_END();
 }
