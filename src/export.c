@@ -13,7 +13,7 @@
 #include "plenum/design_io.h"
 #include "plenum/drill.h"
 #include "plenum/export.h"
-#include "plenum/gcode.h"
+#include "plenum/render.h"
 #include "plenum/units.h"
 #include "xml_internal.h"
 
@@ -133,11 +133,17 @@ static int job_make(job *j, const plenum_design *d, const plenum_export_options 
 		rc = plenum_error(PLENUM_ENOMEM, "out of memory exporting %zu holes", d->nholes);
 		goto done;
 	}
-	/* the template's numbers: one rule for both, in gcode.c */
-	if ((rc = plenum_gcode_drill_order(j->order, d, 0.0, 0.0)) < 0)
+	/* the template's numbers, and the holes in their order */
+	if ((rc = plenum_template_hole_numbers(j->number, d)) < 0)
 		goto done;
-	for (size_t k = 0; k < d->nholes; k++)
-		j->number[j->order[k]] = (int)k + 1;
+	for (size_t i = 0; i < d->nholes; i++) {
+		int k = j->number[i];
+		if (k < 1 || (size_t)k > d->nholes) {
+			rc = plenum_error(PLENUM_EINPUT, "hole %d has no place in the drilling order", d->holes[i].id);
+			goto done;
+		}
+		j->order[k - 1] = i;
+	}
 	plenum_drill_set used;
 	plenum_drill_set_clear(&used);
 	for (size_t i = 0; i < d->nholes; i++)

@@ -439,7 +439,7 @@ static int add_legend_part(layout *L, size_t page, double x, double y, size_t fi
 /* number[i] = place of hole i (from 1) in the order `plenum gcode` drills
  * it from its default origin, the sheet centre; a design gcode refuses (an
  * invalid one drawn with --force) is numbered by the same routine. */
-static int drilling_numbers(int *number, const plenum_design *d)
+int plenum_template_hole_numbers(int *number, const plenum_design *d)
 {
 	if (d->nholes == 0)
 		return 0;
@@ -1619,7 +1619,7 @@ static int make_layout(layout *L, const plenum_design *d, const plenum_template_
 			L->digit_h = 0.73;
 	}
 
-	if ((rc = check_design(L)) < 0 || (rc = drilling_numbers(L->plan.hole_number, d)) < 0)
+	if ((rc = check_design(L)) < 0 || (rc = plenum_template_hole_numbers(L->plan.hole_number, d)) < 0)
 		return rc;
 	for (size_t i = 0; i < n; i++) {
 		const plenum_hole *h = &d->holes[i];

@@ -138,6 +138,11 @@ int plenum_template_plan_make(plenum_template_plan *out, const plenum_design *d,
                               const plenum_template_options *opts);
 void plenum_template_plan_free(plenum_template_plan *p);
 
+/* The number the template prints beside each hole (number[i] for d's hole
+ * i, from 1): its place in the drilling order.  Every file that numbers
+ * holes (the template, `plenum export`) takes the numbers from here. */
+int plenum_template_hole_numbers(int *number, const plenum_design *d);
+
 /* Appends the template's bytes in opts->format to out (opts NULL: the
  * defaults).  On failure out is left as it was. */
 int plenum_template_render(plenum_buf *out, const plenum_design *d,

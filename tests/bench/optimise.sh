@@ -7,6 +7,9 @@
 # beats random search, and the evaluations it needs to reach random
 # search's median; then the best of RANDOM_LAYOUTS `plenum random` layouts
 # scored the same way (J on release set 0 picks it, set 1 is held out).
+# An algorithm written ALG@K runs with --max-drills K: the rows of the
+# default algorithm at a budget of 3 drills and of 1 show what fewer tool
+# changes cost in J.
 # Prints a Markdown table; the runs are kept in OUTDIR, and REUSE=1
 # tabulates the runs kept there again without running anything.
 set -eu
@@ -20,7 +23,7 @@ SEEDS=${SEEDS:-10}
 RANDOM_LAYOUTS=${RANDOM_LAYOUTS:-1000}
 JOBS=${JOBS:-2}
 OUTDIR=${OUTDIR:-build/bench-optimise}
-ALGS=${ALGS:-"isres crs2-lm esch mlsl-lds sbplx cobyla bobyqa random"}
+ALGS=${ALGS:-"isres crs2-lm esch mlsl-lds sbplx cobyla bobyqa random esch@3 esch@1"}
 DESIGNS=${DESIGNS:-"default default-flow"}
 eval_opts="--releases $RELEASES --duration $DURATION --threads 1 --quiet"
 
@@ -58,8 +61,9 @@ xargs -P "$JOBS" -L 1 sh -c '
 	set -e
 	kind=$0 d=$1
 	if [ "$kind" = opt ]; then
-		a=$2 s=$3
-		"$plenum" optimise "designs/$d.xml" --algorithm "$a" --evals "$EVALS" --seed "$s" \
+		a=$2 s=$3 alg=$2 budget=""
+		case $a in *@*) alg=${a%@*} budget="--max-drills ${a#*@}" ;; esac
+		"$plenum" optimise "designs/$d.xml" --algorithm "$alg" $budget --evals "$EVALS" --seed "$s" \
 			$eval_opts --log "$OUTDIR/$d.$a.$s.tsv" -o "$OUTDIR/$d.$a.$s.xml" > /dev/null
 	else
 		i=$2
@@ -108,6 +112,8 @@ for d in $DESIGNS; do
 			quantiles | cut -d' ' -f1)
 		wins=$(join "$OUTDIR/$d.$a.held" "$OUTDIR/$d.random.held" | awk '$2 > $3 { n++ } END { print n + 0 }')
 		if [ "$a" = random ]; then wins="-"; else wins="$wins of $SEEDS"; fi
+		label=$a
+		case $a in *@1) label="${a%@*}, at most 1 drill" ;; *@*) label="${a%@*}, at most ${a#*@} drills" ;; esac
 		# First evaluation at which the best so far reaches the target; a
 		# run that never does counts as beyond the budget.
 		reach=$(for s in $(seq 1 "$SEEDS"); do
@@ -115,7 +121,7 @@ for d in $DESIGNS; do
 				END { if (!found) print b + 1 }' "$OUTDIR/$d.$a.$s.tsv"
 		done | quantiles | cut -d' ' -f1)
 		reach=$(awk -v r="$reach" -v b="$EVALS" 'BEGIN { if (r > b) print "> " b; else printf "%d\n", r + 0.5 }')
-		echo "| $a | $med | $q1-$q3 | $ins | $wins | $reach |" >> "$table"
+		echo "| $label | $med | $q1-$q3 | $ins | $wins | $reach |" >> "$table"
 	done
 	# The best of the random layouts by J on the search's set, and its held-out J.
 	best=$(for f in "$OUTDIR/$d".rnd*.xml; do

@@ -1,5 +1,5 @@
-/* tests/fuzz/fuzz_units.c: libFuzzer harness for quantity and drill parsing;
- * what parses must print and parse back to the same value. */
+/* tests/fuzz/fuzz_units.c: libFuzzer harness for quantity, drill and drill
+ * list parsing; what parses must print and parse back to the same value. */
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,6 +22,19 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		}
 	}
 	int drill;
-	plenum_drill_parse(&drill, text);
+	if (plenum_drill_parse(&drill, text) == 0) {
+		char name[PLENUM_DRILL_NAME_MAX];
+		if (plenum_drill_parse(&drill, plenum_drill_name(name, sizeof name, drill)) != 0)
+			abort();
+	}
+	/* a drill list that parses writes and parses back to the same set */
+	plenum_drill_set s, back;
+	if (plenum_drill_set_parse(&s, text) == 0) {
+		char list[1024];
+		if (plenum_drill_set_format(list, sizeof list, &s) != 0 ||
+		    plenum_drill_set_parse(&back, list) != 0 || back.count != s.count ||
+		    memcmp(back.code, s.code, s.count * sizeof *s.code))
+			abort();
+	}
 	return 0;
 }
