@@ -317,9 +317,15 @@ static int write_excellon(plenum_buf *b, const job *j)
 	double scale = inch ? 1 / PLENUM_INCH : MM;
 	char name[PLENUM_DRILL_NAME_MAX], t[160], x[48], y[48];
 	int rc;
+	/* a name from a file name may hold anything; a comment holds one line */
+	char dname[PLENUM_NAME_MAX];
+	snprintf(dname, sizeof dname, "%s", d->name);
+	for (char *c = dname; *c; c++)
+		if ((unsigned char)*c < 0x20 || *c == 0x7f)
+			*c = '?';
 	TRY(plenum_buf_puts(b, "M48\n"));
 	TRY(plenum_buf_printf(b, "; plenum %s: design %s, %zu holes, %zu tools\n", PLENUM_VERSION,
-	                      d->name, d->nholes, j->ntools));
+	                      dname, d->nholes, j->ntools));
 	TRY(plenum_buf_printf(b, "; FORMAT={-:-/ absolute / %s / decimal}, origin %s, +x right, "
 	                         "+y away from the operator, seen from the drilled side\n",
 	                      inch ? "inch" : "metric", origin_text(t, sizeof t, j)));

@@ -232,5 +232,12 @@ expect_no_crash
 expect_no_file "$T/x.dxf"
 run export "$ROOT/tests/data/design-truncated.xml" -o "$T/x.dxf"
 expect_status 1
-expect_no_file "$T/x.dxf"
+expect_no_file "$T/x.dxf"# a design named by a file name that holds a line break and a command
+evil="$T/evil
+M30.tsv"
+"$PLENUM" convert "$D" -o "$evil" 2> /dev/null
+run export "$evil" -o "$T/evil.drl"
+expect_status 0
+[ "$(grep -c '^M30$' "$T/evil.drl")" -eq 1 ] && [ "$(tail -1 "$T/evil.drl")" = M30 ] ||
+	fail "the design's name broke out of its comment: $(grep -n M30 "$T/evil.drl" | head -2)"
 end
