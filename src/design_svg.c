@@ -1387,30 +1387,64 @@ static int snap_found(const svg_reader *r, found_hole *h, const plenum_design *d
 	return plenum_drill_snap(&h->drill, h->dia, where, &o);
 }
 
-static void match_metadata(svg_reader *r, const plenum_design *d, double ox, double oy)
+typedef struct {
+	int id;
+	size_t index;
+} id_index;
+
+static int id_index_cmp(const void *pa, const void *pb)
 {
+	const id_index *a = pa, *b = pb;
+	if (a->id != b->id)
+		return a->id < b->id ? -1 : 1;
+	return a->index < b->index ? -1 : a->index > b->index;
+}
+
+/* Sorted ids of the metadata's holes, so that a drawing of a million
+ * circles over a design of a million holes takes n log n, not n^2. */
+static int match_metadata(svg_reader *r, const plenum_design *d, double ox, double oy)
+{
+	int rc = 0;
+	id_index *ids = malloc((d->nholes ? d->nholes : 1) * sizeof *ids);
+	unsigned char *drawn = calloc(d->nholes ? d->nholes : 1, 1);
+	if (!ids || !drawn) {
+		rc = plenum_error(PLENUM_ENOMEM, "out of memory");
+		goto done;
+	}
+	for (size_t j = 0; j < d->nholes; j++)
+		ids[j] = (id_index){d->holes[j].id, j};
+	qsort(ids, d->nholes, sizeof *ids, id_index_cmp);
 	for (size_t i = 0; i < r->nholes; i++) {
 		found_hole *h = &r->holes[i];
 		int k = id_number(h->node);
 		if (k <= 0)
 			continue;
-		const plenum_hole *dh = NULL;
-		for (size_t j = 0; j < d->nholes && !dh; j++)
-			if (d->holes[j].id == k)
-				dh = &d->holes[j];
-		if (!dh)
+		/* the first hole of that id, as plenum_design_find_hole finds it */
+		size_t lo = 0, hi = d->nholes;
+		while (lo < hi) {
+			size_t mid = lo + (hi - lo) / 2;
+			if (ids[mid].id < k)
+				lo = mid + 1;
+			else
+				hi = mid;
+		}
+		if (lo == d->nholes || ids[lo].id != k)
 			continue;
-		int taken = 0;
-		for (size_t j = 0; j < i && !taken; j++)
-			taken = r->holes[j].meta && r->holes[j].id == k;
+		size_t j = ids[lo].index;
+		const plenum_hole *dh = &d->holes[j];
 		double x = h->px - ox, y = oy - h->py;
-		if (taken || !(hypot(x - dh->x, y - dh->y) <= SAME_PLACE_M) ||
+		if (drawn[j] || !(hypot(x - dh->x, y - dh->y) <= SAME_PLACE_M) ||
 		    !(fabs(h->dia - plenum_drill_diameter(dh->drill)) <= PLENUM_SNAP_WARN_IN * PLENUM_INCH))
 			continue;
+		drawn[j] = 1;
 		h->meta = 1;
 		h->id = k;
 		h->drill = dh->drill;
 	}
+done:
+	free(ids);
+	free(drawn);
+	return rc;
 }
 
 /* ---- reading ---- */
@@ -1549,8 +1583,8 @@ int plenum_design_parse_svg(plenum_design *out, const char *data, size_t len,
 		ox = r.page_w / 2;
 		oy = r.page_h / 2;
 	}
-	if (design)
-		match_metadata(&r, out, ox, oy);
+	if (design && (rc = match_metadata(&r, out, ox, oy)) < 0)
+		goto done;
 	for (size_t i = 0; i < r.nholes; i++)
 		if (!r.holes[i].meta && (rc = snap_found(&r, &r.holes[i], out)) < 0)
 			goto done;
