@@ -110,6 +110,20 @@ int cli_drill_option(const char *cmd, int is_max, const char *text, cli_drill_ch
 	return CLI_OK;
 }
 
+void cli_drills_help(int col)
+{
+	static const char *const lines[][2] = {
+		{"--drills LIST", "the drills you own, which holes may take: number"},
+		{"", "drills and metric drills in 0.1 mm steps, listed or"},
+		{"", "as ranges, e.g. #40,#35,#30,#25 or #40-#25 or"},
+		{"", "2.0mm-3.5mm (default: the design's list)"},
+		{"--max-drills K", "at most K distinct drills in the layout, each a tool"},
+		{"", "change (default: the design's, else no limit)"},
+	};
+	for (size_t i = 0; i < sizeof lines / sizeof *lines; i++)
+		printf("  %-*s%s\n", col - 2, lines[i][0], lines[i][1]);
+}
+
 void cli_apply_drills(const cli_drill_choice *c, plenum_design *d)
 {
 	if (c->has_drills)

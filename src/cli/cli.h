@@ -44,13 +44,9 @@ typedef struct {
 	int max_drills; /* 0: not given */
 } cli_drill_choice;
 #define CLI_DRILL_CHOICE_INIT {.has_drills = 0, .drills = {.count = 0}, .max_drills = 0}
-#define CLI_DRILLS_HELP                                                                 \
-	"  --drills LIST          the drills you own, which holes may take: number\n"      \
-	"                         drills and metric drills in 0.1 mm steps, listed or\n"   \
-	"                         as ranges, e.g. #40,#35,#30,#25 or #40-#25 or\n"         \
-	"                         2.0mm-3.5mm (default: the design's list)\n"             \
-	"  --max-drills K         at most K distinct drills in the layout, each a tool\n"  \
-	"                         change (default: the design's, else no limit)\n"
+/* Prints the help lines of --drills and --max-drills, their text starting
+ * at column col as the command's other options do. */
+void cli_drills_help(int col);
 /* Parses --drills (is_max 0) or --max-drills (1) into c.  Returns CLI_OK,
  * CLI_FAIL for an unknown drill or a count of 0 (the message printed), or
  * CLI_USAGE for a count that is no number. */

@@ -49,9 +49,10 @@ static void help(void)
 	       "  --releases K           releases per evaluation (default %d)\n"
 	       "  --duration DUR         simulated time per release (default %gs)\n"
 	       "  --polish NAME          local algorithm of the polish and of MLSL's local\n"
-	       "                         searches: sbplx, cobyla or bobyqa (default sbplx)\n"
-	       "%s"
-	       "  --log FILE.tsv         one line per evaluation: eval, J, best, seconds\n"
+	       "                         searches: sbplx, cobyla or bobyqa (default sbplx)\n",
+	       PLENUM_OPT_EVALUATIONS, PLENUM_EVAL_RELEASES, PLENUM_EVAL_DURATION);
+	cli_drills_help(25);
+	printf("  --log FILE.tsv         one line per evaluation: eval, J, best, seconds\n"
 	       "  --resume FILE          continue from a design an earlier run wrote: its holes\n"
 	       "                         are the start, its provenance gives the evaluations\n"
 	       "                         spent (counted in --evals) and, unless given here, the\n"
@@ -62,8 +63,7 @@ static void help(void)
 	       "Every candidate is scored on one fixed release set (stream 0); the best is\n"
 	       "re-scored on a held-out set (stream 1) and both J values are printed.\n"
 	       "SIGINT or SIGTERM stops the search, writes the best design and exits 0.\n"
-	       "Exits 1 at once, saying how many fit, when COUNT holes cannot keep the spacing.\n",
-	       PLENUM_OPT_EVALUATIONS, PLENUM_EVAL_RELEASES, PLENUM_EVAL_DURATION, CLI_DRILLS_HELP);
+	       "Exits 1 at once, saying how many fit, when COUNT holes cannot keep the spacing.\n");
 }
 
 static double now_s(void)

@@ -21,14 +21,13 @@ static void help(void)
 	       "                       DESIGN (default: the built device, a 9 in sheet,\n"
 	       "                       4 in patch, 0.4 in spacing)\n"
 	       "  --min-spacing LEN    centre-to-centre spacing, e.g. 0.4in or 10mm\n"
-	       "                       (default: the base design's)\n"
-	       "%s"
-	       "  --attempts N         candidate positions to try in all (default 1000 per\n"
+	       "                       (default: the base design's)\n");
+	cli_drills_help(23);
+	printf("  --attempts N         candidate positions to try in all (default 1000 per\n"
 	       "                       hole)\n"
 	       "  --format FMT         xml or tsv (default: from OUT's extension)\n"
 	       "  -o, --output OUT     where to write the design\n\n"
-	       "Exits 1 saying how many holes fitted when COUNT cannot be placed.\n",
-	       CLI_DRILLS_HELP);
+	       "Exits 1 saying how many holes fitted when COUNT cannot be placed.\n");
 }
 
 int cmd_random(int argc, char **argv)
