@@ -63,7 +63,7 @@ char *plenum_drill_name(char *buf, size_t size, int code)
 	} else if (plenum_drill_is_number(code)) {
 		snprintf(buf, size, "#%d", code);
 	} else {
-		snprintf(buf, size, "#?%d", code);
+		snprintf(buf, size, "#%d", code); /* as it was written, known or not */
 	}
 	return buf;
 }

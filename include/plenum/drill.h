@@ -32,7 +32,7 @@ int plenum_drill_is_known(int code);
 double plenum_drill_inches(int code);
 /* Diameter of drill code in metres, or 0 when the code is unknown. */
 double plenum_drill_diameter(int code);
-/* The drill's name as a user types it: "#32", "2.5mm"; "#?97" for an
+/* The drill's name as a user types it: "#32", "2.5mm"; "#97" for an
  * unknown code.  Writes at most size bytes (PLENUM_DRILL_NAME_MAX is
  * enough) and returns buf. */
 char *plenum_drill_name(char *buf, size_t size, int code);

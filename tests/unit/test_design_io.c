@@ -399,8 +399,12 @@ static void test_bad_xml(void)
 		 {"bad.xml:2", "pendulum", "g, kg"}},
 		{"<design xmlns=\"urn:plenum:design:1\">\n<array shape=\"hexagon\"/><holes/></design>",
 		 {"bad.xml:2", "array", "shape"}},
-		{"<design xmlns=\"urn:plenum:design:1\">\n<array drills=\"#40\"/><holes/></design>",
+		{"<design xmlns=\"urn:plenum:design:1\">\n<array drills=\"#40-\"/><holes/></design>",
 		 {"bad.xml:2", "array", "drills"}},
+		{"<design xmlns=\"urn:plenum:design:1\">\n<array drills=\"#40,2.55mm\"/><holes/></design>",
+		 {"bad.xml:2", "drills", "0.1 mm steps"}},
+		{"<design xmlns=\"urn:plenum:design:1\">\n<array max-drills=\"0\"/><holes/></design>",
+		 {"bad.xml:2", "array", "max-drills"}},
 		{"<design xmlns=\"urn:plenum:design:1\">\n<holes>\n<hole id=\"0\" x=\"0m\" y=\"0m\" drill=\"#32\"/>"
 		 "</holes></design>", {"bad.xml:3", "hole", "id"}},
 	};

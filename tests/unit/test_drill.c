@@ -193,7 +193,7 @@ static void test_metric_drills(void)
 	CHECK_EQ_INT(plenum_drill_parse(&c, "15.50mm"), 0);
 	CHECK_EQ_INT(c, PLENUM_DRILL_METRIC_MAX);
 	CHECK_STR(plenum_drill_name(name, sizeof name, 40), "#40");
-	CHECK_STR(plenum_drill_name(name, sizeof name, 97), "#?97");
+	CHECK_STR(plenum_drill_name(name, sizeof name, 97), "#97");
 	/* every metric code is distinct in diameter from every number drill */
 	for (int m = PLENUM_DRILL_METRIC_MIN; m <= PLENUM_DRILL_METRIC_MAX; m++) {
 		CHECK_EQ_INT(plenum_drill_parse(&c, plenum_drill_name(name, sizeof name, m)), 0);
