@@ -84,6 +84,8 @@ typedef struct {
 	int drill;
 	int id;            /* assigned after the walk */
 	xmlNodePtr node;
+	double dia;        /* m, as drawn */
+	int meta;          /* 1: it draws the hole of the same id in <metadata> */
 } found_hole;
 
 typedef struct {
@@ -882,7 +884,7 @@ static const char *hidden_reason(xmlNodePtr n)
 	return "visibility:hidden";
 }
 
-static int add_found(svg_reader *r, xmlNodePtr n, double px, double py, int drill)
+static int add_found(svg_reader *r, xmlNodePtr n, double px, double py, int drill, double dia)
 {
 	if (r->nholes >= PLENUM_HOLES_MAX)
 		return fail(r, n, "more than %d holes", PLENUM_HOLES_MAX);
@@ -894,7 +896,7 @@ static int add_found(svg_reader *r, xmlNodePtr n, double px, double py, int dril
 		r->holes = h;
 		r->cap = cap;
 	}
-	r->holes[r->nholes++] = (found_hole){px, py, drill, 0, n};
+	r->holes[r->nholes++] = (found_hole){px, py, drill, 0, n, dia, 0};
 	return 0;
 }
 
@@ -902,7 +904,6 @@ static int add_found(svg_reader *r, xmlNodePtr n, double px, double py, int dril
 static int take_hole(svg_reader *r, xmlNodePtr n, const walk_state *st, double cx, double cy,
                      double rx, double ry)
 {
-	char where[PLENUM_NAME_MAX + 1280];
 	xmlNodePtr hid = st->display_none ? st->display_none : st->vis_hidden;
 	if (hid) {
 		if (hid == n)
@@ -961,13 +962,8 @@ static int take_hole(svg_reader *r, xmlNodePtr n, const walk_state *st, double c
 	double dia = 2 * sqrt(s1 * s2);
 	if (!(dia > 0))
 		return fail(r, n, "its transforms shrink it to nothing");
-	char what[128];
-	snprintf(where, sizeof where, "%s:%ld: %s", r->file, line_of(n), describe(what, sizeof what, n));
-	int drill;
-	int rc = plenum_drill_snap(&drill, dia, where, r->opts);
-	if (rc < 0)
-		return rc;
-	return add_found(r, n, px, py, drill);
+	/* the drill is chosen once the design, and so its drill list, is known */
+	return add_found(r, n, px, py, 0, dia);
 }
 
 static int take_sheet(svg_reader *r, xmlNodePtr n, const walk_state *st)
@@ -1327,6 +1323,8 @@ static int assign_ids(svg_reader *r, const plenum_design *taken)
 	qsort(used, taken->nholes, sizeof *used, int_cmp);
 	size_t nn = 0;
 	for (size_t i = 0; i < r->nholes; i++) {
+		if (r->holes[i].meta)
+			continue; /* it keeps the id of the hole it draws */
 		r->holes[i].id = 0;
 		int k = id_number(r->holes[i].node);
 		if (k > 0)
@@ -1350,7 +1348,7 @@ static int assign_ids(svg_reader *r, const plenum_design *taken)
 	}
 	for (size_t i = 0; i < r->nholes; i++) {
 		found_hole *h = &r->holes[i];
-		if (h->id)
+		if (h->id || h->meta)
 			continue;
 		h->id = ++top;
 		int k = id_number(h->node);
@@ -1365,6 +1363,87 @@ done:
 	free(nums);
 	free(used);
 	free(winner);
+	return rc;
+}
+
+/* A circle whose id names a hole of the design in <metadata> (hole-7 for
+ * hole 7) and that lies on it, at its drill's diameter, draws that hole,
+ * as the circles of `plenum export`'s holes-only SVG do: the design keeps
+ * its exact numbers and the circle adds nothing.  A circle anywhere else
+ * is a further hole, as on a template. */
+#define SAME_PLACE_M 1e-6
+
+/* The drill for a circle's diameter, among the number drills and the
+ * design's own list. */
+static int snap_found(const svg_reader *r, found_hole *h, const plenum_design *d)
+{
+	char where[PLENUM_NAME_MAX + 1280], what[128];
+	snprintf(where, sizeof where, "%s:%ld: %s", r->file, line_of(h->node),
+	         describe(what, sizeof what, h->node));
+	plenum_load_options o = PLENUM_LOAD_OPTIONS_INIT;
+	if (r->opts)
+		o = *r->opts;
+	o.base = d;
+	return plenum_drill_snap(&h->drill, h->dia, where, &o);
+}
+
+typedef struct {
+	int id;
+	size_t index;
+} id_index;
+
+static int id_index_cmp(const void *pa, const void *pb)
+{
+	const id_index *a = pa, *b = pb;
+	if (a->id != b->id)
+		return a->id < b->id ? -1 : 1;
+	return a->index < b->index ? -1 : a->index > b->index;
+}
+
+/* Sorted ids of the metadata's holes, so that a drawing of a million
+ * circles over a design of a million holes takes n log n, not n^2. */
+static int match_metadata(svg_reader *r, const plenum_design *d, double ox, double oy)
+{
+	int rc = 0;
+	id_index *ids = malloc((d->nholes ? d->nholes : 1) * sizeof *ids);
+	unsigned char *drawn = calloc(d->nholes ? d->nholes : 1, 1);
+	if (!ids || !drawn) {
+		rc = plenum_error(PLENUM_ENOMEM, "out of memory");
+		goto done;
+	}
+	for (size_t j = 0; j < d->nholes; j++)
+		ids[j] = (id_index){d->holes[j].id, j};
+	qsort(ids, d->nholes, sizeof *ids, id_index_cmp);
+	for (size_t i = 0; i < r->nholes; i++) {
+		found_hole *h = &r->holes[i];
+		int k = id_number(h->node);
+		if (k <= 0)
+			continue;
+		/* the first hole of that id, as plenum_design_find_hole finds it */
+		size_t lo = 0, hi = d->nholes;
+		while (lo < hi) {
+			size_t mid = lo + (hi - lo) / 2;
+			if (ids[mid].id < k)
+				lo = mid + 1;
+			else
+				hi = mid;
+		}
+		if (lo == d->nholes || ids[lo].id != k)
+			continue;
+		size_t j = ids[lo].index;
+		const plenum_hole *dh = &d->holes[j];
+		double x = h->px - ox, y = oy - h->py;
+		if (drawn[j] || !(hypot(x - dh->x, y - dh->y) <= SAME_PLACE_M) ||
+		    !(fabs(h->dia - plenum_drill_diameter(dh->drill)) <= PLENUM_SNAP_WARN_IN * PLENUM_INCH))
+			continue;
+		drawn[j] = 1;
+		h->meta = 1;
+		h->id = k;
+		h->drill = dh->drill;
+	}
+done:
+	free(ids);
+	free(drawn);
 	return rc;
 }
 
@@ -1504,16 +1583,24 @@ int plenum_design_parse_svg(plenum_design *out, const char *data, size_t len,
 		ox = r.page_w / 2;
 		oy = r.page_h / 2;
 	}
+	if (design && (rc = match_metadata(&r, out, ox, oy)) < 0)
+		goto done;
+	for (size_t i = 0; i < r.nholes; i++)
+		if (!r.holes[i].meta && (rc = snap_found(&r, &r.holes[i], out)) < 0)
+			goto done;
 	if ((rc = assign_ids(&r, out)) < 0)
 		goto done;
 	for (size_t i = 0; i < r.nholes && rc == 0; i++) {
 		const found_hole *h = &r.holes[i];
+		if (h->meta)
+			continue;
 		double x = h->px - ox, y = oy - h->py; /* SVG's y points down, plenum's up */
+		char dn[PLENUM_DRILL_NAME_MAX];
 		if (design && warn_more(&r, WARN_ADDED))
 			warn(&r, h->node,
 			     "a circle drawn over the template, not in its design (<metadata>, line %ld): "
-			     "added as hole %d (#%d) at (%.3f in, %.3f in) from %s",
-			     line_of(design), h->id, h->drill, x / PLENUM_INCH, y / PLENUM_INCH,
+			     "added as hole %d (%s) at (%.3f in, %.3f in) from %s",
+			     line_of(design), h->id, plenum_drill_name(dn, sizeof dn, h->drill), x / PLENUM_INCH, y / PLENUM_INCH,
 			     opts && opts->has_svg_origin ? "--svg-origin"
 			     : r.sheet                    ? "the centre of the sheet rectangle"
 			                                  : "the centre of the page");

@@ -93,7 +93,7 @@ int plenum_design_calibrate(plenum_design *d, const plenum_calibration *c)
 {
 	double dia = plenum_drill_diameter(c->drill);
 	if (!(dia > 0.0))
-		return plenum_error(PLENUM_EINPUT, "#%d is not a number drill (#1-#80)", c->drill);
+		return plenum_error(PLENUM_EINPUT, "drill code %d is not a number or metric drill", c->drill);
 	if (!isfinite(c->pressure) || !(c->pressure > 0.0) || c->pressure > 1e7)
 		return plenum_error(PLENUM_EINPUT, "the manometer's pressure must be above ambient and "
 		                                   "below 10 MPa (it is %g Pa)", c->pressure);

@@ -149,13 +149,57 @@ void cli_print_calibration(FILE *f, const char *label, const plenum_design *d)
 		        d->air.discharge, "no damping measured (plenum calibrate)");
 		return;
 	}
-	fprintf(f, "%syes: #%d hole at %.1f Pa (%.1f mmH2O) deflects the tip %.2f mm: "
-	        "jet coefficient %.3f", label, c->drill, c->pressure, c->pressure / 9.80665,
-	        c->deflection * 1e3, cj);
+	char dn[PLENUM_DRILL_NAME_MAX];
+	fprintf(f, "%syes: %s hole at %.1f Pa (%.1f mmH2O) deflects the tip %.2f mm: "
+	        "jet coefficient %.3f", label, plenum_drill_name(dn, sizeof dn, c->drill),
+	        c->pressure, c->pressure / 9.80665, c->deflection * 1e3, cj);
 	if (q > 0)
 		fprintf(f, "; amplitude halves in %g swings: Q %.1f\n", c->halving, q);
 	else
 		fprintf(f, "; no ring-down measured\n");
+}
+
+int cli_drill_option(const char *cmd, int is_max, const char *text, cli_drill_choice *c)
+{
+	if (!is_max) {
+		if (plenum_drill_set_parse(&c->drills, text) < 0) {
+			cli_error("--drills: %s", plenum_error_message());
+			return CLI_FAIL;
+		}
+		c->has_drills = 1;
+		return CLI_OK;
+	}
+	unsigned long long k;
+	if (cli_uint(cmd, "--max-drills", text, PLENUM_DRILL_CODE_MAX, &k))
+		return CLI_USAGE;
+	if (k == 0) {
+		cli_error("--max-drills 0: a layout needs at least one drill; give 1 or more");
+		return CLI_FAIL;
+	}
+	c->max_drills = (int)k;
+	return CLI_OK;
+}
+
+void cli_drills_help(int col)
+{
+	static const char *const lines[][2] = {
+		{"--drills LIST", "the drills you own, which holes may take: number"},
+		{"", "drills and metric drills in 0.1 mm steps, listed or"},
+		{"", "as ranges, e.g. #40,#35,#30,#25 or #40-#25 or"},
+		{"", "2.0mm-3.5mm (default: the design's list)"},
+		{"--max-drills K", "at most K distinct drills in the layout, each a tool"},
+		{"", "change (default: the design's, else no limit)"},
+	};
+	for (size_t i = 0; i < sizeof lines / sizeof *lines; i++)
+		printf("  %-*s%s\n", col - 2, lines[i][0], lines[i][1]);
+}
+
+void cli_apply_drills(const cli_drill_choice *c, plenum_design *d)
+{
+	if (c->has_drills)
+		d->drills = c->drills;
+	if (c->max_drills)
+		d->max_drills = c->max_drills;
 }
 
 int cli_seed(const char *cmd, const char *text, uint64_t *out)
