@@ -351,9 +351,18 @@ int cmd_gcode(int argc, char **argv)
 	}
 	if (split < 0)
 		split = !one;
-	if (split && !strcmp(output, "-")) {
-		rc = cli_usage(cmd, "%zu programs, one per tool, cannot go to standard output; give "
-		               "-o FILE%s", plan.nparts, one ? "" : " or --tool-length same");
+	plenum_output_kind kind = PLENUM_OUTPUT_FILE;
+	if (split && strcmp(output, "-") && plenum_output_kind_of(&kind, output) < 0) {
+		cli_lib_error();
+		rc = CLI_FAIL;
+		goto done;
+	}
+	if (split && (!strcmp(output, "-") || kind == PLENUM_OUTPUT_STREAM)) {
+		/* A device, a FIFO or standard output takes one program: the
+		 * programs of a split job go to files named after -o. */
+		rc = cli_usage(cmd, "%zu programs, one per tool, cannot go to %s; give -o FILE%s",
+		               plan.nparts, strcmp(output, "-") ? output : "standard output",
+		               one ? "" : " or --tool-length same");
 		goto done;
 	}
 	nprogs = split ? plan.nparts : 1;

@@ -59,7 +59,7 @@ cmd_args() {
 	convert) echo "convert $D -o $2 --format tsv" ;;
 	simulate) echo "simulate $D --duration 2s --sample 10ms -o $2 --format tsv" ;;
 	template) echo "template $D -o $2 --format svg" ;;
-	gcode) echo "gcode $D -o $2" ;;
+	gcode) echo "gcode $D --tool-length same -o $2" ;;
 	optimise) echo "optimise $D --evals 3 --releases 2 --duration 10s --threads 1 --quiet -o $2" ;;
 	report) echo "report $D --duration 10s --long 100s --releases 2 -o $2" ;;
 	track) echo "track frame.pgm --rest 32,24 -o $2" ;;
@@ -134,6 +134,19 @@ for c in convert simulate template gcode; do
 done
 end
 
+# A job of one program per drill goes to files named after -o, never to a
+# device or a FIFO, which take one program: refused before anything is
+# written, and the FIFO stays a FIFO.
+begin split_job_refused_on_a_fifo
+rm -f split.fifo
+mkfifo split.fifo
+run gcode "$D" -o split.fifo
+expect_status 2
+expect_err "programs, one per tool, cannot go to split.fifo"
+test -p split.fifo || fail "split.fifo is no longer a FIFO"
+ls split.fifo-* split-*.ngc > /dev/null 2>&1 && fail "a split program was written beside the FIFO"
+end
+
 begin fifo_reader_leaving_early_is_an_error
 rm -f early.tsv
 mkfifo early.tsv
@@ -159,7 +172,7 @@ if command -v socat >/dev/null 2>&1; then
 	timeout 30 head -c "$n" ttyB > got &
 	reader=$!
 	sleep 0.2
-	trun gcode "$D" -o ttyA
+	trun gcode "$D" --tool-length same -o ttyA
 	reap "$reader" -c ttyA
 	expect_status 0
 	test -L ttyA || fail "the link ttyA to the pty is no longer a link"
@@ -179,7 +192,7 @@ if command -v socat >/dev/null 2>&1; then
 	sp=$!
 	i=0
 	while [ ! -S sock ] && [ $i -lt 50 ]; do sleep 0.1; i=$((i + 1)); done
-	trun gcode "$D" -o sock
+	trun gcode "$D" --tool-length same -o sock
 	wait "$sp"
 	expect_status 0
 	cmp -s got ref.gcode.ngc || fail "the socket's listener got $(wc -c < got 2>/dev/null) bytes"
@@ -192,7 +205,7 @@ begin link_to_file_replaces_target_keeps_link_and_mode
 printf 'old\n' > real.ngc
 chmod 640 real.ngc
 ln -s real.ngc link.ngc
-run gcode "$D" -o link.ngc
+run gcode "$D" --tool-length same -o link.ngc
 expect_status 0
 test -L link.ngc || fail "link.ngc is no longer a link"
 [ "$(readlink link.ngc)" = real.ngc ] || fail "link.ngc now points at $(readlink link.ngc)"
@@ -204,7 +217,7 @@ begin relative_link_in_another_folder_resolved_from_its_folder
 mkdir -p sub
 printf 'old\n' > real2.ngc
 ln -s ../real2.ngc sub/l.ngc
-run gcode "$D" -o sub/l.ngc
+run gcode "$D" --tool-length same -o sub/l.ngc
 expect_status 0
 test -L sub/l.ngc || fail "sub/l.ngc is no longer a link"
 cmp -s real2.ngc ref.gcode.ngc || fail "real2.ngc was not updated"
@@ -220,7 +233,7 @@ test -L chain.ngc && test -L link.ngc || fail "a link of the chain was replaced"
 cmp -s real.ngc ref.template.svg || fail "the chain's final target was not updated"
 ln -s loop2.ngc loop1.ngc
 ln -s loop1.ngc loop2.ngc
-run gcode "$D" -o loop1.ngc
+run gcode "$D" --tool-length same -o loop1.ngc
 expect_status 1
 expect_err "loop1.ngc: more than 40 symbolic links in a row"
 test -L loop1.ngc || fail "loop1.ngc was replaced"
@@ -228,13 +241,13 @@ end
 
 begin link_to_missing_file_creates_target
 ln -s made.ngc dangling.ngc
-run gcode "$D" -o dangling.ngc
+run gcode "$D" --tool-length same -o dangling.ngc
 expect_status 0
 test -L dangling.ngc || fail "dangling.ngc is no longer a link"
 test -f made.ngc || fail "the link's target made.ngc was not created"
 cmp -s made.ngc ref.gcode.ngc || fail "made.ngc does not hold the program"
 ln -s nodir/x.ngc broken.ngc
-run gcode "$D" -o broken.ngc
+run gcode "$D" --tool-length same -o broken.ngc
 expect_status 1
 expect_err "broken.ngc (a link to nodir/x.ngc): cannot write: the folder nodir/ does not exist"
 test -L broken.ngc || fail "broken.ngc is no longer a link"
@@ -250,7 +263,7 @@ for c in $COMMANDS; do
 	test -d "adir.$e" && [ -z "$(ls -A "adir.$e")" ] || fail "adir.$e was changed"
 done
 ln -s adir.ngc dirlink
-run gcode "$D" -o dirlink
+run gcode "$D" --tool-length same -o dirlink
 expect_status 1
 expect_err "dirlink (a link to adir.ngc): is a folder"
 test -L dirlink || fail "dirlink was replaced"
@@ -258,7 +271,7 @@ end
 
 begin block_device_refused
 if mknod blk b 7 0 2>/dev/null; then
-	run gcode "$D" -o blk
+	run gcode "$D" --tool-length same -o blk
 	expect_status 1
 	expect_err "blk: is a block device"
 	test -b blk || fail "blk is no longer a block device"
@@ -270,33 +283,33 @@ end
 begin replaced_file_keeps_mode_new_file_follows_umask
 printf 'old\n' > kept.ngc
 chmod 604 kept.ngc
-run gcode "$D" -o kept.ngc
+run gcode "$D" --tool-length same -o kept.ngc
 expect_status 0
 [ "$(stat -c %a kept.ngc)" = 604 ] || fail "kept.ngc's mode became $(stat -c %a kept.ngc)"
 cmp -s kept.ngc ref.gcode.ngc || fail "kept.ngc was not updated"
 if [ "$(id -u)" = 0 ]; then
 	printf 'old\n' > theirs.ngc
 	chown nobody:nogroup theirs.ngc && chmod 664 theirs.ngc
-	run gcode "$D" -o theirs.ngc
+	run gcode "$D" --tool-length same -o theirs.ngc
 	expect_status 0
 	[ "$(stat -c %U:%G:%a theirs.ngc)" = nobody:nogroup:664 ] ||
 		fail "root's replacement of nobody's file is $(stat -c %U:%G:%a theirs.ngc)"
 fi
-( umask 077; "$PLENUM" gcode "$D" -o private.ngc 2>/dev/null )
+( umask 077; "$PLENUM" gcode "$D" --tool-length same -o private.ngc 2>/dev/null )
 [ "$(stat -c %a private.ngc)" = 600 ] || fail "a new file under umask 077 has mode $(stat -c %a private.ngc)"
-( umask 022; "$PLENUM" gcode "$D" -o public.ngc 2>/dev/null )
+( umask 022; "$PLENUM" gcode "$D" --tool-length same -o public.ngc 2>/dev/null )
 [ "$(stat -c %a public.ngc)" = 644 ] || fail "a new file under umask 022 has mode $(stat -c %a public.ngc)"
 end
 
 begin dev_stdout_writes_at_the_shells_offset
-"$PLENUM" gcode "$D" -o /dev/stdout > so.ngc 2>/dev/null
+"$PLENUM" gcode "$D" --tool-length same -o /dev/stdout > so.ngc 2>/dev/null
 cmp -s so.ngc ref.gcode.ngc || fail "-o /dev/stdout into a file differs from the program"
-{ echo header; "$PLENUM" gcode "$D" -o /dev/stdout 2>/dev/null; } > so2.ngc
+{ echo header; "$PLENUM" gcode "$D" --tool-length same -o /dev/stdout 2>/dev/null; } > so2.ngc
 { echo header; cat ref.gcode.ngc; } > so2.expected
 cmp -s so2.ngc so2.expected || fail "-o /dev/stdout replaced what the shell had written before"
-"$PLENUM" gcode "$D" -o /dev/stdout 2>/dev/null | cat > so3.ngc
+"$PLENUM" gcode "$D" --tool-length same -o /dev/stdout 2>/dev/null | cat > so3.ngc
 cmp -s so3.ngc ref.gcode.ngc || fail "-o /dev/stdout into a pipe differs"
-"$PLENUM" gcode "$D" -o /dev/stdout > /dev/full 2> err
+"$PLENUM" gcode "$D" --tool-length same -o /dev/stdout > /dev/full 2> err
 [ $? -eq 1 ] || fail "-o /dev/stdout to /dev/full did not exit 1"
 grep -q "No space left on device" err || fail "no reason given: $(cat err)"
 guard_system_nodes
@@ -304,7 +317,7 @@ end
 
 begin stdout_write_errors_exit_1
 for args in "evaluate $D --releases 2 --duration 10s --json" "evaluate $D --releases 2 --duration 10s" \
-            "check $D" "random -n 5 -o -" "convert $D -o - --format tsv" "gcode $D -o -" \
+            "check $D" "random -n 5 -o -" "convert $D -o - --format tsv" "gcode $D --tool-length same -o -" \
             "template $D -o - --format svg" "simulate $D --duration 1s -o - --format tsv" \
             "track frame.pgm --rest 32,24 -o -" "--help" "--version" "gcode --help"; do
 	"$PLENUM" $args > /dev/full 2> err < /dev/null
@@ -316,7 +329,7 @@ done
 end
 
 begin stdout_to_a_pipe_and_a_file_still_work
-"$PLENUM" gcode "$D" -o closed.ngc >&- 2>/dev/null
+"$PLENUM" gcode "$D" --tool-length same -o closed.ngc >&- 2>/dev/null
 [ $? -eq 0 ] && cmp -s closed.ngc ref.gcode.ngc || fail "a command that prints nothing failed with standard output closed"
 "$PLENUM" check "$D" > c.out 2>/dev/null
 [ $? -eq 0 ] && grep -q 'valid: 5 holes' c.out || fail "check to a file: $(cat c.out)"
