@@ -2,6 +2,7 @@
  * the manner of libgit2's CLI, one cmd_<name>.c per command. */
 #include <signal.h>
 #include <stdio.h>
+#include <unistd.h>
 #include <string.h>
 #include "cli.h"
 
@@ -61,6 +62,12 @@ static void on_signal(int sig)
 
 int main(int argc, char **argv)
 {
+	/* A buffer that holds any help text whole, so that a failing standard
+	 * output fails at the flush that reports it, with its reason, rather
+	 * than half-way through a printf that loses it. */
+	static char outbuf[1 << 16];
+	if (!isatty(STDOUT_FILENO))
+		setvbuf(stdout, outbuf, _IOFBF, sizeof outbuf);
 	if (argc < 2) {
 		usage(stderr);
 		return CLI_USAGE;
