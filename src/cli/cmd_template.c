@@ -36,6 +36,9 @@ static void help(void)
 	       "                      for printers with wide unprintable edges; default 8mm\n"
 	       "  --dpi N             PNG resolution, 10 to 4800 dots per inch; default 600\n"
 	       "  --force             draw an invalid design, its faulty holes and pairs in red\n"
+	       "  --pressure P        the valve setting the key page prints, above ambient\n"
+	       "                      (Pa, kPa, mmH2O, inH2O); default: plenum evaluate's\n"
+	       "                      recommended setting for a compressor behind a valve\n"
 	       "  -h, --help          show this help\n\n"
 	       "An invalid design is refused with its violations (exit 1) unless --force.\n"
 	       "The date printed is the design's, else SOURCE_DATE_EPOCH's; the same input\n"
@@ -43,7 +46,30 @@ static void help(void)
 	       "rulers before drilling.\n");
 }
 
-enum { OPT_FORMAT = 256, OPT_PAPER, OPT_PATCH, OPT_DPI, OPT_FORCE, OPT_MARGIN };
+enum { OPT_FORMAT = 256, OPT_PAPER, OPT_PATCH, OPT_DPI, OPT_FORCE, OPT_MARGIN, OPT_PRESSURE };
+
+/* The key page's line on the air: a flow supply's valve setting (given, or
+ * the one plenum evaluate recommends) or a regulated supply's pressure. */
+static int valve_line(char *buf, size_t size, const plenum_design *d, double given)
+{
+	if (d->air.supply != PLENUM_SUPPLY_FLOW) {
+		double p = plenum_design_max_pressure(d);
+		snprintf(buf, size, "regulated at %.0f Pa (%.1f mmH2O) above ambient", p, p / 9.80665);
+		return 0;
+	}
+	double p = given, pmax = plenum_design_max_pressure(d);
+	const char *how = "as given";
+	if (p < 0) {
+		plenum_eval_result r;
+		if (plenum_evaluate(&r, d, NULL) < 0)
+			return -1;
+		p = r.recommended_pressure;
+		how = "recommended";
+	}
+	snprintf(buf, size, "%.0f Pa (%.1f mmH2O) above ambient, %s; open %.0f Pa", p,
+	         p / 9.80665, how, pmax);
+	return 0;
+}
 
 int cmd_template(int argc, char **argv)
 {
@@ -55,11 +81,13 @@ int cmd_template(int argc, char **argv)
 		{"dpi", required_argument, NULL, OPT_DPI},
 		{"force", no_argument, NULL, OPT_FORCE},
 		{"margin", required_argument, NULL, OPT_MARGIN},
+		{"pressure", required_argument, NULL, OPT_PRESSURE},
 		{"help", no_argument, NULL, 'h'},
 		{NULL, 0, NULL, 0}
 	};
 	const char *cmd = "template", *output = NULL;
 	plenum_template_options o = PLENUM_TEMPLATE_OPTIONS_INIT;
+	double pressure = -1.0;
 	int have_format = 0, have_dpi = 0, c;
 	unsigned long long v;
 	optind = 1;
@@ -100,6 +128,10 @@ int cmd_template(int argc, char **argv)
 				return CLI_USAGE;
 			if (!(o.margin >= 0.002 && o.margin <= 0.060))
 				return cli_usage(cmd, "--margin must lie between 2mm and 60mm");
+			break;
+		case OPT_PRESSURE:
+			if (cli_pressure(cmd, optarg, &pressure))
+				return CLI_USAGE;
 			break;
 		case ':':
 			return cli_usage(cmd, "%s needs a value", argv[optind - 1]);
@@ -161,6 +193,13 @@ int cmd_template(int argc, char **argv)
 		         total == 1 ? "" : "s");
 	}
 	plenum_violations_free(&viol);
+	char valve[256];
+	if (valve_line(valve, sizeof valve, &d, pressure) < 0) {
+		cli_error("%s: the valve setting: %s", argv[optind], plenum_error_message());
+		rc = CLI_FAIL;
+		goto done;
+	}
+	o.valve_setting = valve;
 	if (plenum_template_write(output, &d, &o) < 0) {
 		cli_lib_error();
 		rc = CLI_FAIL;

@@ -330,3 +330,23 @@ for n in small default; do
 done
 [ "$(pages "$T/templates/default.pdf")" = 3 ] || fail "templates/default.pdf is not the letter template"
 end
+
+# The key page prints the valve setting: evaluate's recommendation for a
+# compressor behind a valve, the one given by --pressure, or a regulated
+# supply's pressure.
+begin "template/valve-setting"
+run template "$ROOT/designs/default.xml" -o "$T/valve.pdf"
+expect_status 0
+pdftotext "$T/valve.pdf" - | grep -q "Valve: 130 Pa (13.3 mmH2O) above ambient, recommended; open 130 Pa" ||
+	fail "no recommended setting: $(pdftotext "$T/valve.pdf" - | grep -i valve)"
+run template "$ROOT/designs/small.xml" --pressure 9mmH2O -o "$T/valve2.pdf"
+expect_status 0
+pdftotext "$T/valve2.pdf" - | grep -q "Valve: 88 Pa (9.0 mmH2O) above ambient, as given; open 2270 Pa" ||
+	fail "not the given setting: $(pdftotext "$T/valve2.pdf" - | grep -i valve)"
+run template "$ROOT/designs/default-regulated.xml" -o "$T/valve3.pdf"
+pdftotext "$T/valve3.pdf" - | grep -q "Valve: regulated at 1500 Pa (153.0 mmH2O) above ambient" ||
+	fail "no regulated pressure"
+run template "$ROOT/designs/small.xml" --pressure 9 -o "$T/valve4.pdf"
+expect_status 2
+expect_no_file "$T/valve4.pdf"
+end
