@@ -14,6 +14,7 @@
 #include "c_locale.h"
 #include "plenum/design_io.h"
 #include "plenum/drill.h"
+#include "plenum/evaluate.h"
 #include "plenum/gcode.h"
 #include "plenum/render.h"
 #include "plenum/units.h"
@@ -675,6 +676,28 @@ static void fit_line(layout *L, title_line *t)
 			n--;
 		memcpy(t->text + n, "...", 4);
 	}
+}
+
+int plenum_template_valve_line(char *buf, size_t size, const plenum_design *d, double pressure)
+{
+	if (d->air.supply != PLENUM_SUPPLY_FLOW) {
+		double p = plenum_design_max_pressure(d);
+		snprintf(buf, size, "regulated at %.0f Pa (%.1f mmH2O) above ambient", p, p / 9.80665);
+		return 0;
+	}
+	double p = pressure, pmax = plenum_design_max_pressure(d);
+	const char *how = "as given";
+	if (p < 0) {
+		plenum_eval_result r;
+		int rc = plenum_evaluate(&r, d, NULL);
+		if (rc < 0)
+			return rc;
+		p = r.recommended_pressure;
+		how = "recommended";
+	}
+	snprintf(buf, size, "%.0f Pa (%.1f mmH2O) above ambient, %s; open %.0f Pa", p, p / 9.80665,
+	         how, pmax);
+	return 0;
 }
 
 static void add_title(layout *L, double size, int bold, int red, const char *text)

@@ -66,15 +66,21 @@ typedef struct {
 	/* m, from each page edge to anything drawn, 8 mm; 2 to 60 mm, for
 	 * printers with wide unprintable edges */
 	double margin;
-	/* A line for the key page saying the recommended valve setting, or
-	 * NULL for none.  The template draws what it is given and computes
-	 * nothing: the setting comes from the physics of the operating point. */
+	/* A line for the key page saying the valve setting, or NULL for none.
+	 * The template draws what it is given; plenum_template_valve_line
+	 * makes the line from the physics of the operating point. */
 	const char *valve_setting;
 } plenum_template_options;
 #define PLENUM_TEMPLATE_OPTIONS_INIT                                                       \
 	{.format = PLENUM_TEMPLATE_PDF, .paper = PLENUM_PAPER_LETTER, .paper_width = 0.2159,   \
 	 .paper_height = 0.2794, .patch_only = 0, .dpi = 600.0, .force = 0,                    \
 	 .source_date_epoch = -1, .margin = 0.008, .valve_setting = NULL}
+
+/* The key page's line on the air, for valve_setting: a compressor behind a
+ * valve at pressure Pa above ambient, or when pressure is negative at the
+ * setting plenum_evaluate recommends at its defaults; a regulated supply's
+ * pressure.  Fails only where the evaluation fails. */
+int plenum_template_valve_line(char *buf, size_t size, const plenum_design *d, double pressure);
 
 /* ---- the page plan ----
  * Page coordinates are metres from the page's top-left corner, y down, as

@@ -48,29 +48,6 @@ static void help(void)
 
 enum { OPT_FORMAT = 256, OPT_PAPER, OPT_PATCH, OPT_DPI, OPT_FORCE, OPT_MARGIN, OPT_PRESSURE };
 
-/* The key page's line on the air: a flow supply's valve setting (given, or
- * the one plenum evaluate recommends) or a regulated supply's pressure. */
-static int valve_line(char *buf, size_t size, const plenum_design *d, double given)
-{
-	if (d->air.supply != PLENUM_SUPPLY_FLOW) {
-		double p = plenum_design_max_pressure(d);
-		snprintf(buf, size, "regulated at %.0f Pa (%.1f mmH2O) above ambient", p, p / 9.80665);
-		return 0;
-	}
-	double p = given, pmax = plenum_design_max_pressure(d);
-	const char *how = "as given";
-	if (p < 0) {
-		plenum_eval_result r;
-		if (plenum_evaluate(&r, d, NULL) < 0)
-			return -1;
-		p = r.recommended_pressure;
-		how = "recommended";
-	}
-	snprintf(buf, size, "%.0f Pa (%.1f mmH2O) above ambient, %s; open %.0f Pa", p,
-	         p / 9.80665, how, pmax);
-	return 0;
-}
-
 int cmd_template(int argc, char **argv)
 {
 	static const struct option longopts[] = {
@@ -194,7 +171,7 @@ int cmd_template(int argc, char **argv)
 	}
 	plenum_violations_free(&viol);
 	char valve[256];
-	if (valve_line(valve, sizeof valve, &d, pressure) < 0) {
+	if (plenum_template_valve_line(valve, sizeof valve, &d, pressure) < 0) {
 		cli_error("%s: the valve setting: %s", argv[optind], plenum_error_message());
 		rc = CLI_FAIL;
 		goto done;

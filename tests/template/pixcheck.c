@@ -258,6 +258,7 @@ static int mark_centre(const image *im, double dpi, const plenum_template_mark *
 int main(int argc, char **argv)
 {
 	plenum_template_options o = PLENUM_TEMPLATE_OPTIONS_INIT;
+	double pressure = -1.0; /* Pa above ambient, --pressure; else the recommended */
 	double dpi_given = 0;
 	int a = 1;
 	for (; a < argc && argv[a][0] == '-' && argv[a][1] == '-'; a++) {
@@ -274,6 +275,8 @@ int main(int argc, char **argv)
 		} else if (a + 1 < argc && !strcmp(argv[a], "--dpi")) {
 			dpi_given = atof(argv[++a]);
 			o.dpi = dpi_given;
+		} else if (a + 1 < argc && !strcmp(argv[a], "--pressure")) {
+			pressure = atof(argv[++a]);
 		} else if (a + 1 < argc && !strcmp(argv[a], "--margin")) {
 			o.margin = atof(argv[++a]) * 1e-3;
 		} else {
@@ -292,6 +295,13 @@ int main(int argc, char **argv)
 		return 2;
 	}
 	plenum_template_plan plan;
+	/* The key page's valve line, as `plenum template` prints it. */
+	char valve[256];
+	if (plenum_template_valve_line(valve, sizeof valve, &d, pressure) < 0) {
+		fprintf(stderr, "pixcheck: %s\n", plenum_error_message());
+		return 2;
+	}
+	o.valve_setting = valve;
 	if (plenum_template_plan_make(&plan, &d, &o) < 0) {
 		fprintf(stderr, "pixcheck: %s\n", plenum_error_message());
 		return 2;
