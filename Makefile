@@ -7,6 +7,16 @@ CC      ?= cc
 CFLAGS  ?= -O2 -g
 LDFLAGS ?=
 BUILD   ?= build
+# MPI=1 builds the study's MPI transport (src/study_mpi.c) with Open MPI's
+# mpicc into its own folder, so the default and sanitizer builds never see
+# MPI.
+MPI     ?= 0
+ifeq ($(MPI),1)
+BUILD   = build/mpi
+CC      = mpicc
+MPI_DEFS = -DPLENUM_MPI
+MPI_STAMP = build/.deps-mpi-ok
+endif
 
 PKGS    = nlopt cairo libxml-2.0 fftw3 libpng
 # Recursive (=) on purpose: pkg-config runs when a recipe needs the flags,
@@ -15,23 +25,24 @@ PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS))
 PKG_LIBS   = $(shell pkg-config --libs $(PKGS))
 PLENUM_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE \
 	-Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes \
-	-ffp-contract=off -fno-fast-math -pthread -Iinclude -Isrc -MMD -MP
+	-ffp-contract=off -fno-fast-math -pthread -Iinclude -Isrc -MMD -MP $(MPI_DEFS)
 PLENUM_LIBS = $(PKG_LIBS) -lm -pthread
 
-LIB_SRC = $(sort $(wildcard src/*.c))
+LIB_SRC = $(sort $(filter-out $(if $(MPI_DEFS),,src/study_mpi.c),$(wildcard src/*.c)))
 CLI_SRC = $(sort $(wildcard src/cli/*.c))
 TEST_SRC = $(sort $(wildcard tests/unit/test_*.c))
 BENCH_SRC = $(sort $(wildcard tests/bench/bench_*.c))
-GEN_SRC = $(BUILD)/gen/schema_xsd.c
+GEN_SRC = $(BUILD)/gen/schema_xsd.c $(BUILD)/gen/study_xsd.c
 
-LIB_OBJ = $(LIB_SRC:src/%.c=$(BUILD)/obj/%.o) $(BUILD)/obj/gen/schema_xsd.o
+LIB_OBJ = $(LIB_SRC:src/%.c=$(BUILD)/obj/%.o) $(BUILD)/obj/gen/schema_xsd.o \
+	$(BUILD)/obj/gen/study_xsd.o
 CLI_OBJ = $(CLI_SRC:src/cli/%.c=$(BUILD)/obj/cli/%.o)
 TEST_BIN = $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 BENCH_BIN = $(BENCH_SRC:tests/bench/%.c=$(BUILD)/bench/%)
 DEPS_STAMP = build/.deps-ok
 
 .PHONY: all deps test-tools run check test asan unit bench bench-optimise \
-	templates install fuzz clean symbols
+	bench-study templates install fuzz clean symbols
 
 all: $(BUILD)/plenum $(BUILD)/libplenum.a $(TEST_BIN) $(BUILD)/plenum.pc
 
@@ -43,15 +54,23 @@ $(DEPS_STAMP): tools/install-deps.sh
 test-tools: $(DEPS_STAMP)
 	@sh tools/install-deps.sh test
 
+build/.deps-mpi-ok: tools/install-deps.sh
+	@sh tools/install-deps.sh mpi
+	@mkdir -p build && touch $@
+
 $(BUILD)/gen/schema_xsd.c: designs/plenum-design.xsd tools/embed.sh | $(DEPS_STAMP)
 	@mkdir -p $(dir $@)
 	sh tools/embed.sh plenum_design_schema $< > $@.tmp && mv $@.tmp $@
+
+$(BUILD)/gen/study_xsd.c: designs/plenum-study.xsd tools/embed.sh | $(DEPS_STAMP)
+	@mkdir -p $(dir $@)
+	sh tools/embed.sh plenum_study_schema $< > $@.tmp && mv $@.tmp $@
 
 $(BUILD)/obj/gen/%.o: $(BUILD)/gen/%.c
 	@mkdir -p $(dir $@)
 	$(CC) $(PLENUM_CFLAGS) $(CFLAGS) -c $< -o $@
 
-$(BUILD)/obj/%.o: src/%.c | $(DEPS_STAMP)
+$(BUILD)/obj/%.o: src/%.c | $(DEPS_STAMP) $(MPI_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(PLENUM_CFLAGS) $(PKG_CFLAGS) $(CFLAGS) -c $< -o $@
 
@@ -105,6 +124,11 @@ bench: all $(BENCH_BIN)
 bench-optimise: all
 	@sh tests/bench/optimise.sh $(BUILD)/plenum
 
+# Cells and evaluations per second of a small study on 1 and 2 MPI ranks.
+bench-study: all
+	@$(MAKE) --no-print-directory MPI=1 all
+	@sh tests/bench/study.sh $(BUILD)/plenum build/mpi/plenum
+
 templates: $(BUILD)/plenum
 	@sh tools/templates.sh $(BUILD)/plenum
 
@@ -129,6 +153,6 @@ install: all
 	chmod 644 $(DESTDIR)$(PREFIX)/lib/pkgconfig/plenum.pc
 
 clean:
-	rm -rf build/obj build/asan build/werror build/dev build/tests build/bench build/gen build/plenum build/libplenum.a build/plenum.pc build/fuzz build/install
+	rm -rf build/obj build/asan build/mpi build/werror build/dev build/tests build/bench build/gen build/plenum build/libplenum.a build/plenum.pc build/fuzz build/install
 
 -include $(shell find $(BUILD)/obj $(BUILD)/tests $(BUILD)/bench -type f -name '*.d' 2>/dev/null)

@@ -31,5 +31,6 @@
 #include "plenum/plot.h"
 #include "plenum/stats.h"
 #include "plenum/report.h"
+#include "plenum/study.h"
 
 #endif

@@ -15,6 +15,7 @@ int cmd_template(int argc, char **argv);
 int cmd_gcode(int argc, char **argv);
 int cmd_report(int argc, char **argv);
 int cmd_track(int argc, char **argv);
+int cmd_study(int argc, char **argv);
 
 const cli_command cli_commands[] = {
 	{"random", cmd_random, "write a random valid layout (seeded)"},
@@ -27,6 +28,7 @@ const cli_command cli_commands[] = {
 	{"gcode", cmd_gcode, "CNC drilling program (linuxcnc, grbl, generic)"},
 	{"report", cmd_report, "a PDF of the paper's analyses for a design or a tracked run"},
 	{"track", cmd_track, "tip positions from video frames (PGM)"},
+	{"study", cmd_study, "a design-space study over hole count, spacing, drills...; MPI"},
 	{NULL, NULL, NULL}
 };
 
