@@ -62,6 +62,8 @@ int plenum_study_random_design_(plenum_design *out, const plenum_study *s, size_
 
 /* Creates dir and dir/cells when missing. */
 int plenum_study_make_dirs_(const char *dir);
+/* Removes the temporary files that a killed run left in dir. */
+void plenum_study_clean_stale_(const char *dir);
 /* The cell files' paths under dir. */
 void plenum_study_cell_path_(char *buf, size_t n, const plenum_study *s, const char *dir,
                              size_t cell, const char *ext);

@@ -8,7 +8,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <dirent.h>
 #include <sys/stat.h>
+#include <unistd.h>
 #include "plenum/design_io.h"
 #include "study_internal.h"
 
@@ -69,6 +71,43 @@ int plenum_study_make_dirs_(const char *dir)
 	int rc = make_dir(dir);
 	snprintf(cells, sizeof cells, "%s/cells", dir);
 	return rc < 0 ? rc : make_dir(cells);
+}
+
+/* Is name the temporary file of an atomic write of one of the study's
+ * files (".summary.tsv.XXXXXX"), which a killed run leaves behind? */
+static int stale_temp(const char *name)
+{
+	static const char *const ext[] = {".tsv.", ".xml.", ".pdf."};
+	size_t n = strlen(name);
+	if (name[0] != '.' || n < 1 + 1 + 5 + 6)
+		return 0;
+	for (size_t k = 0; k < sizeof ext / sizeof *ext; k++)
+		if (!strncmp(name + n - 11, ext[k], 5))
+			return 1;
+	return 0;
+}
+
+static void clean_folder(const char *dir)
+{
+	DIR *d = opendir(dir);
+	struct dirent *e;
+	char path[8192];
+	if (!d)
+		return;
+	while ((e = readdir(d)))
+		if (stale_temp(e->d_name)) {
+			snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+			unlink(path);
+		}
+	closedir(d);
+}
+
+void plenum_study_clean_stale_(const char *dir)
+{
+	char cells[8192];
+	snprintf(cells, sizeof cells, "%s/cells", dir);
+	clean_folder(dir);
+	clean_folder(cells);
 }
 
 /* The cell's parameters, for a reader of its file. */

@@ -121,6 +121,7 @@ int plenum_study_run(const plenum_study *s, const char *dir, const plenum_study_
 	lw.threads = o->threads;
 	if ((rc = plenum_study_make_dirs_(dir)) < 0)
 		goto done;
+	plenum_study_clean_stale_(dir);
 	long only = -1;
 	if (o->only && (only = plenum_study_cell_find(s, o->only)) < 0) {
 		rc = plenum_error(PLENUM_EINPUT, "the study has no cell named '%s'", o->only);

@@ -529,6 +529,18 @@ int plenum_study_parse(plenum_study **out, const char *data, size_t len, const c
 	}
 	xmlSchemaSetValidStructuredErrors(vc, plenum_xml_capture_error_, &cap);
 	if (xmlSchemaValidateDoc(vc, doc) != 0 || cap.have) {
+		/* An axis' value that the schema refuses is explained in plenum's
+		 * words (the accepted units, the drill table) when its reader can. */
+		plenum_study_axis ax;
+		if (cap.node && cap.node->type == XML_ELEMENT_NODE && is_ours(cap.node, NULL) &&
+		    plenum_study_axis_from_string(&ax, (const char *)cap.node->name) == 0) {
+			plenum_study *scratch = study_new();
+			reader ra = {name, cap.node};
+			rc = scratch ? read_axis(&ra, scratch, ax) : 0;
+			plenum_study_free(scratch);
+			if (rc < 0)
+				goto done;
+		}
 		/* libxml2 names elements as {namespace}name; plain names read better. */
 		char msg[512];
 		size_t o = 0;

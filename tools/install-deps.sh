@@ -1,7 +1,8 @@
 #!/bin/sh
-# install-deps.sh build|test: installs what plenum needs from Debian's
+# install-deps.sh build|test|mpi: installs what plenum needs from Debian's
 # packages (and, for the tests, LinuxCNC's rs274 and the npm package
-# gcode-toolpath) when it is missing.  Needs root for apt-get; otherwise it
+# gcode-toolpath; for `make MPI=1` and the tests, Open MPI) when it is
+# missing.  Needs root for apt-get; otherwise it
 # names the packages to install.
 set -eu
 mode=${1:-build}
@@ -48,11 +49,19 @@ test)
 	# libFuzzer and the sanitizers' runtime come with clang's runtime package.
 	[ -n "$(find /usr/lib/llvm-*/lib/clang -name 'libclang_rt.fuzzer-x86_64.a' 2>/dev/null | head -1)" ] \
 		|| add libclang-rt-dev
+	# The study's test builds and runs the MPI transport.
+	command -v mpicc >/dev/null 2>&1 || add libopenmpi-dev
+	command -v mpirun >/dev/null 2>&1 || add openmpi-bin
 	[ -z "$need" ] || apt_install $need
 	sh "$root/tools/install-gcode-tools.sh"
 	;;
+mpi)
+	command -v mpicc >/dev/null 2>&1 || add libopenmpi-dev
+	command -v mpirun >/dev/null 2>&1 || add openmpi-bin
+	[ -z "$need" ] || apt_install $need
+	;;
 *)
-	echo "usage: install-deps.sh build|test" >&2
+	echo "usage: install-deps.sh build|test|mpi" >&2
 	exit 2
 	;;
 esac
