@@ -282,9 +282,13 @@ static int heat_page(plenum_canvas *c, const plenum_study *s, const plenum_study
 		}
 	if ((rc = plenum_canvas_next_page(c)) < 0)
 		goto done;
-	snprintf(buf, sizeof buf, "Median J of the %s layouts over %s and %s", opt ? "optimised" : "random",
+	int others = 0;
+	for (int a = 0; a < PLENUM_STUDY_AXES; a++)
+		others += a != ax_ && a != ay_ && s->axes[a].present && s->axes[a].n > 1;
+	snprintf(buf, sizeof buf, "Median J of the %s layouts over %s and %s%s", opt ? "optimised" : "random",
 	         plenum_study_axis_to_string((plenum_study_axis)ax_),
-	         plenum_study_axis_to_string((plenum_study_axis)ay_));
+	         plenum_study_axis_to_string((plenum_study_axis)ay_),
+	         others ? " (pooled over the other axes)" : "");
 	plenum_canvas_text(c, PAGE_W / 2, 48, 12, PLENUM_ALIGN_CENTRE, 1, PLENUM_BLACK, buf);
 	double left = 130, top = 80, w = PAGE_W - 230, h = PAGE_H - 170;
 	double cw = w / (double)nx, ch = h / (double)ny;
@@ -295,7 +299,10 @@ static int heat_page(plenum_canvas *c, const plenum_study *s, const plenum_study
 			double val = v[i * ny + j];
 			plenum_color col = isfinite(val) ? ramp(hi > lo ? (val - lo) / (hi - lo) : 0.5)
 			                                 : PLENUM_GREY;
-			cairo_rectangle(cr, x0, y0, cw, ch);
+			/* Overlap the next cell by half a point, so no seam shows
+			 * between antialiased edges. */
+			cairo_rectangle(cr, x0, y0 - (j + 1 < ny ? 0.5 : 0), cw + (i + 1 < nx ? 0.5 : 0),
+			                ch + (j + 1 < ny ? 0.5 : 0));
 			cairo_set_source_rgb(cr, col.r, col.g, col.b);
 			cairo_fill(cr);
 			if (isfinite(val))

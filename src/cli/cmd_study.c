@@ -71,6 +71,7 @@ static void clock_text(char *buf, size_t n, double s)
 
 typedef struct {
 	int live, quiet, shown;
+	int printed_last; /* the last report was printed */
 	double last_log;
 	plenum_study_progress last;
 } progress_state;
@@ -97,7 +98,8 @@ static int on_progress(const plenum_study_progress *p, void *payload)
 	st->last = *p;
 	if (st->quiet)
 		return 0;
-	if (st->live || p->elapsed - st->last_log >= LOG_S) {
+	st->printed_last = st->live || p->elapsed - st->last_log >= LOG_S;
+	if (st->printed_last) {
 		show(st, p, 0);
 		st->last_log = p->elapsed;
 	}
@@ -250,7 +252,7 @@ int cmd_study(int argc, char **argv)
 		cli_lib_error();
 		status = CLI_FAIL;
 	} else {
-		if (!quiet)
+		if (!quiet && !ps.printed_last)
 			show(&ps, &ps.last, 1);
 		printf("study %s: %zu cells (%zu kept from an earlier run), %ld evaluations in %.1f s "
 		       "on %d rank%s\n", out, ps.last.cells_total, ps.last.cells_kept,
