@@ -3,7 +3,8 @@
 # (make bench-study).  One study (the hole counts HOLES, each cell RANDOM_LAYOUTS
 # random layouts and SEEDS optimisations of EVALS evaluations, RELEASES
 # releases x DURATION) runs on 1 and 2 MPI ranks of one thread each, and
-# without MPI on 1 and 2 threads; it prints cells and evaluations per
+# without MPI on 1 and 2 threads, each REPEAT times (3; the shortest wall
+# time counts); it prints cells and evaluations per
 # second, the parallel efficiency of 2 ranks and checks that all four
 # folders hold the same bytes.  Then the cost of one evaluation at 8, 24
 # and 40 holes (the study's random layouts, one thread), and the
@@ -22,6 +23,7 @@ EVALS=${EVALS:-40}
 RELEASES=${RELEASES:-32}
 DURATION=${DURATION:-30s}
 OUTDIR=${OUTDIR:-build/bench-study}
+REPEAT=${REPEAT:-3}
 if [ "$(id -u)" = 0 ]; then
 	export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 fi
@@ -42,14 +44,29 @@ spec() {
 EOF
 }
 
-# timed NAME CMD...: runs CMD, prints the seconds it took on stdout.
+# timed NAME CMD...: runs CMD REPEAT times (its output folder, the
+# argument after -o, removed before each) and prints the shortest wall
+# time in seconds: on a shared machine the shortest is the least disturbed.
 timed() {
 	name=$1
 	shift
-	t0=$(date +%s.%N)
-	"$@" > "$OUTDIR/$name.out" 2> "$OUTDIR/$name.err" < /dev/null
-	t1=$(date +%s.%N)
-	awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f", b - a }'
+	dir=""
+	prev=""
+	for a in "$@"; do
+		[ "$prev" = "-o" ] && dir=$a
+		prev=$a
+	done
+	best=""
+	k=0
+	while [ $k -lt "$REPEAT" ]; do
+		[ -n "$dir" ] && [ "${KEEP:-0}" != 1 ] && rm -rf "$dir"
+		t0=$(date +%s.%N)
+		"$@" > "$OUTDIR/$name.out" 2> "$OUTDIR/$name.err" < /dev/null
+		t1=$(date +%s.%N)
+		best=$(awk -v a="$t0" -v b="$t1" -v m="$best" 'BEGIN { d = b - a; if (m != "" && m < d) d = m; printf "%.3f", d }')
+		k=$((k + 1))
+	done
+	echo "$best"
 }
 
 # evaluations DIR: the evaluations the study in DIR made.
@@ -92,11 +109,13 @@ echo "all four runs wrote the same bytes: $same ($ev evaluations)"
 echo
 echo "| holes | CPU seconds per evaluation (128 releases x 30 s, 1 thread) |"
 echo "| --- | --- |"
+costs=""
 for n in 8 24 40; do
 	spec "$OUTDIR/cost$n.xml" "$n" 8 0 1 128 30s
 	cpu=$(sh -c '"$1" study "$2" -o "$3" --threads 1 --quiet > /dev/null; times' sh "$plenum" \
 		"$OUTDIR/cost$n.xml" "$OUTDIR/cost$n" | sed -n 2p | awk '{ split($1, u, "m"); sub("s", "", u[2]); print u[1] * 60 + u[2] }')
 	awk -v n="$n" -v s="$cpu" 'BEGIN { printf "| %d | %.4f |\n", n, s / 8 }'
+	costs="$costs $(awk -v s="$cpu" 'BEGIN { printf "%.6f", s / 8 }')"
 done
 
 # Communication: 400 tasks of about a millisecond on 2 ranks against
@@ -107,7 +126,9 @@ s_a=$(timed tiny1 "$plenum" study "$OUTDIR/tiny.xml" -o "$OUTDIR/tiny1" --thread
 s_b=$(timed tiny2 mpirun --oversubscribe -n 2 "$mpiplenum" study "$OUTDIR/tiny.xml" -o "$OUTDIR/tiny2" --threads 1 --quiet)
 cmp -s "$OUTDIR/tiny1/summary.tsv" "$OUTDIR/tiny2/summary.tsv" || echo "tiny study: the two runs differ" >&2
 # mpirun's start-up and the end: the same study again, every cell kept.
+KEEP=1
 s_c=$(timed tiny3 mpirun --oversubscribe -n 2 "$mpiplenum" study "$OUTDIR/tiny.xml" -o "$OUTDIR/tiny2" --threads 1 --quiet)
+KEEP=0
 echo
 awk -v a="$s_a" -v b="$s_b" -v c="$s_c" 'BEGIN { printf "400 tasks of 1 release x 10 s: %.2f s alone, %.2f s on 2 ranks, of which %.2f s start mpirun and end it (a rerun that keeps every cell): %.2f ms a task on 2 ranks\n", a, b, c, (b - c) / 400 * 1000 }'
 # A cell's results as they travel: one record per task (a row, and a
@@ -115,3 +136,38 @@ awk -v a="$s_a" -v b="$s_b" -v c="$s_c" 'BEGIN { printf "400 tasks of 1 release 
 bytes=$(cat "$OUTDIR/t1/cells"/*.tsv "$OUTDIR/t1/cells"/*.xml | wc -c)
 awk -v b="$bytes" -v c="$cells" -v t=$((RANDOM_N + SEEDS)) \
 	'BEGIN { printf "results per cell: %.0f bytes in %d messages (and %d task messages of 16 bytes)\n", b / c, t, t }'
+
+# The full study of docs/study.md (hole counts 8-40 in steps of 8, four
+# spacings, three drill budgets: 60 cells, each 10 optimisations of 2000
+# evaluations and their two re-scores, and 100 random layouts), its tasks
+# handed in the runner's order to whichever rank is free first, each
+# evaluation costing the measured CPU time at its hole count (linear
+# between 8, 24 and 40), a rank of t threads running one t * e(t) times
+# faster (e = 1, 0.95, 0.9, 0.8 for 1, 2, 4, 8 threads), every task costing
+# the measured communication on top.
+comm=$(awk -v a="$s_a" -v b="$s_b" -v c="$s_c" 'BEGIN { d = (b - c) / 400; if (d < 0) d = 0; print d }')
+echo
+echo "| cores | ranks x threads | estimated wall time of the full study |"
+echo "| --- | --- | --- |"
+for cfg in 1:1 64:1 64:2 1024:1 1024:8; do
+	echo "$costs" | awk -v cores=${cfg%%:*} -v t=${cfg##*:} -v comm="$comm" '
+	function c(n) { return n <= 24 ? c8 + (c24 - c8) * (n - 8) / 16 : c24 + (c40 - c24) * (n - 24) / 16 }
+	function clock(s) { return s >= 3600 ? sprintf("%.1f h", s / 3600) : sprintf("%.0f min", s / 60) }
+	{ c8 = $1; c24 = $2; c40 = $3 }
+	END {
+		e[1] = 1; e[2] = 0.95; e[4] = 0.9; e[8] = 0.8
+		r = int(cores / t)
+		for (k = 0; k < r; k++) free[k] = 0
+		for (h = 8; h <= 40; h += 8)
+			for (cell = 0; cell < 12; cell++)
+				for (j = 0; j < 110; j++) {
+					len = (j < 10 ? 2002 : 1) * c(h) / (t * e[t]) + comm
+					m = 0
+					for (k = 1; k < r; k++) if (free[k] < free[m]) m = k
+					free[m] += len
+				}
+		w = 0
+		for (k = 0; k < r; k++) if (free[k] > w) w = free[k]
+		printf "| %d | %d x %d | %s (%.0f s) |\n", cores, r, t, clock(w), w
+	}'
+done
