@@ -414,8 +414,10 @@ static int read_elements(plenum_study *s, xmlNodePtr root, const char *name, con
 				return at(&re, "duration", "must be more than 0 and at most 24h");
 			if (!(s->eval.dt > 0 && s->eval.dt <= s->eval.duration))
 				return at(&re, "dt", "must be more than 0 and at most the duration");
-			if (s->eval.duration / s->eval.dt > 1e9)
-				return at(&re, "dt", "more than 10^9 steps per release");
+			/* A bound far past any study's need that keeps the check below
+			 * (one release) to a fraction of a second. */
+			if (s->eval.duration / s->eval.dt > 1e7)
+				return at(&re, "dt", "more than 10^7 steps per release");
 			u = s->eval.seed;
 			if ((rc = read_count(&re, "seed", 0, 999999999ull, &u)) < 0)
 				return rc;
@@ -444,6 +446,30 @@ static int read_elements(plenum_study *s, xmlNodePtr root, const char *name, con
 	if (s->heat_x >= 0 && (!s->axes[s->heat_x].present || !s->axes[s->heat_y].present))
 		return plenum_error(PLENUM_EINPUT, "%s: the heat map's axes %s and %s must both be "
 		                    "axes of the study", name, axis_names[s->heat_x], axis_names[s->heat_y]);
+	/* The evaluation's own rules judge its options: one release over the
+	 * base's sheet without holes costs a millisecond, and a spec it refuses
+	 * fails here, before any folder is made, not in the first task. */
+	{
+		plenum_design bare;
+		plenum_eval_options eo = s->eval;
+		plenum_eval_result er;
+		eo.releases = 1;
+		eo.threads = 1;
+		plenum_design_init(&bare);
+		rc = plenum_design_copy(&bare, &s->base);
+		if (rc == 0) {
+			plenum_design_clear_holes(&bare);
+			rc = plenum_evaluate(&er, &bare, &eo);
+		}
+		plenum_design_free(&bare);
+		if (rc == PLENUM_EINPUT) {
+			char msg[1024];
+			snprintf(msg, sizeof msg, "%s", plenum_error_message());
+			return plenum_error(PLENUM_EINPUT, "%s: element 'evaluation': %s", name, msg);
+		}
+		if (rc < 0)
+			return rc;
+	}
 	if (s->random == 0 && s->seeds == 0)
 		return plenum_error(PLENUM_EINPUT, "%s: element 'cell': random=\"0\" and seeds=\"0\" "
 		                    "leave nothing to compute", name);

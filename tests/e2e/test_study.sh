@@ -165,6 +165,8 @@ run study "$ROOT/tests/data/study-duplicate-value.xml" -o "$T/bad"
 expect_err "'25.4mm' repeats '1in'"
 run study "$ROOT/tests/data/study-too-many-cells.xml" -o "$T/bad"
 expect_err "more than 100000 cells"
+run study "$ROOT/tests/data/study-short-releases.xml" -o "$T/bad"
+expect_err "element 'evaluation': duration 3 s"
 run study "$T/small.xml"
 expect_status 2
 expect_err "give -o DIR"
