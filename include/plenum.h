@@ -32,5 +32,6 @@
 #include "plenum/plot.h"
 #include "plenum/stats.h"
 #include "plenum/report.h"
+#include "plenum/study.h"
 
 #endif

@@ -18,6 +18,7 @@ int cmd_export(int argc, char **argv);
 int cmd_report(int argc, char **argv);
 int cmd_track(int argc, char **argv);
 int cmd_calibrate(int argc, char **argv);
+int cmd_study(int argc, char **argv);
 
 const cli_command cli_commands[] = {
 	{"random", cmd_random, "write a random valid layout (seeded)"},
@@ -32,6 +33,7 @@ const cli_command cli_commands[] = {
 	{"report", cmd_report, "a PDF of the paper's analyses for a design or a tracked run"},
 	{"track", cmd_track, "tip positions from video frames (PGM)"},
 	{"calibrate", cmd_calibrate, "record bench measurements (deflection, ring-down) in a design"},
+	{"study", cmd_study, "a design-space study over hole count, spacing, drills...; MPI"},
 	{NULL, NULL, NULL}
 };
 
