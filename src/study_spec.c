@@ -153,8 +153,8 @@ static void apply(plenum_design *d, plenum_study_axis a, const plenum_study_valu
 	case PLENUM_AXIS_HOLES: break;
 	case PLENUM_AXIS_MIN_SPACING: d->min_spacing = v->v; break;
 	case PLENUM_AXIS_DRILLS:
-		d->drill_small = v->small;
-		d->drill_large = v->large;
+		/* parse_value has read the text as a drill set already. */
+		(void)plenum_drill_set_parse(&d->drills, v->text);
 		break;
 	case PLENUM_AXIS_ARRAY_SIZE:
 		if (d->region.shape == PLENUM_REGION_DISC) {
@@ -206,7 +206,8 @@ static int parse_value(plenum_study_value_ *out, plenum_study_axis a, const char
 		/* Number drills grow as their numbers fall. */
 		out->small = x > y ? x : y;
 		out->large = x > y ? y : x;
-		return 0;
+		plenum_drill_set set;
+		return plenum_drill_set_parse(&set, text);
 	}
 	case PLENUM_AXIS_SUPPLY: {
 		size_t n = strlen(text);

@@ -16,12 +16,10 @@
 #define REPORT_STREAM 1
 
 /* The valve setting recommended for a scored layout, as pressure above
- * ambient (Pa).  The objective scores a design at its own supply, so today
- * this is the plenum pressure that supply gives; it is the one place to
- * read an evaluation's recommended setting instead once it reports one. */
-static double valve_setting(const plenum_eval_result *r, const plenum_design *d)
+ * ambient (Pa): the one whose band scored best over the valve curve. */
+static double valve_setting(const plenum_eval_result *r)
 {
-	return r->plenum_pressure - d->air.ambient_pressure;
+	return r->recommended_pressure;
 }
 
 int plenum_study_random_design_(plenum_design *out, const plenum_study *s, size_t cell,
@@ -199,7 +197,7 @@ static int run_random(plenum_buf *out, const plenum_study *s, size_t cell, unsig
 		row.lyapunov = r.lyapunov;
 		row.chaotic_fraction = r.chaotic_fraction;
 		row.free_swing = r.free_swing_fraction;
-		row.valve_dp = valve_setting(&r, &d);
+		row.valve_dp = valve_setting(&r);
 		row.evaluations = 1;
 	}
 	rc = record(out, cell, task, &row, NULL);
@@ -272,7 +270,7 @@ static int run_optimised(plenum_buf *out, const plenum_study *s, size_t cell, un
 	row.lyapunov = r.lyapunov;
 	row.chaotic_fraction = r.chaotic_fraction;
 	row.free_swing = r.free_swing_fraction;
-	row.valve_dp = valve_setting(&r, &best);
+	row.valve_dp = valve_setting(&r);
 	row.j_in_sample = res.j_in_sample;
 	row.evaluations = res.evaluations + 2;
 	if ((rc = plenum_design_write_xml(&best, &xml)) < 0)

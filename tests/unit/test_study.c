@@ -53,8 +53,9 @@ static void test_cells_and_designs(void)
 	plenum_design d;
 	CHECK_EQ_INT(plenum_study_cell_design(&d, s, 7), 0);
 	CHECK_EQ_INT(d.nholes, 0);
-	CHECK_EQ_INT(d.drill_small, 30);
-	CHECK_EQ_INT(d.drill_large, 25);
+	CHECK_EQ_INT(d.drills.count, 6); /* #30 to #25 */
+	CHECK_EQ_INT(d.drills.code[0], 25);
+	CHECK_EQ_INT(d.drills.code[5], 30);
 	CHECK_EQ_INT(d.air.supply, PLENUM_SUPPLY_FLOW);
 	CHECK_NEAR(d.air.flow, 3 * 0.3048 * 0.3048 * 0.3048 / 60, 1e-12);
 	CHECK_EQ_INT(plenum_study_cell_holes(s, 7), 10);
@@ -62,8 +63,8 @@ static void test_cells_and_designs(void)
 	CHECK_EQ_INT(plenum_study_cell_design(&d, s, 0), 0);
 	CHECK_EQ_INT(d.air.supply, PLENUM_SUPPLY_PRESSURE);
 	CHECK_NEAR(d.air.plenum_pressure, 102500, 0);
-	CHECK_EQ_INT(d.drill_small, 40);
-	CHECK_EQ_INT(d.drill_large, 40);
+	CHECK_EQ_INT(d.drills.count, 1);
+	CHECK_EQ_INT(d.drills.code[0], 40);
 	plenum_design_free(&d);
 	plenum_study_free(s);
 }
