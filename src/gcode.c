@@ -14,6 +14,9 @@
 #include "plenum/units.h"
 #include "c_locale.h"
 
+/* A drill's name for a comment or a message: #40 or 2.5mm. */
+#define DRILL_NAME(code) plenum_drill_name((char[PLENUM_DRILL_NAME_MAX]){0}, PLENUM_DRILL_NAME_MAX, (code))
+
 /* ---- enums ---- */
 
 static const char *const dialect_names[] = {"linuxcnc", "grbl", "generic"};
@@ -520,8 +523,9 @@ static int check_design(const plenum_design *d)
 			continue; /* validation names these */
 		if (fabs(h->x) + r > d->sheet.width / 2 || fabs(h->y) + r > d->sheet.height / 2)
 			return plenum_error(PLENUM_EINPUT,
-			                    "hole %d at (%s, %s) with drill #%d lies outside the %s x %s sheet",
-			                    h->id, mm(b1, sizeof b1, h->x), mm(b2, sizeof b2, h->y), h->drill,
+			                    "hole %d at (%s, %s) with drill %s lies outside the %s x %s sheet",
+			                    h->id, mm(b1, sizeof b1, h->x), mm(b2, sizeof b2, h->y),
+			                    DRILL_NAME(h->drill),
 			                    mm(b3, sizeof b3, d->sheet.width), mm(b4, sizeof b4, d->sheet.height));
 	}
 	plenum_violations v = PLENUM_VIOLATIONS_INIT;
@@ -672,7 +676,7 @@ static int tool_speeds(plenum_gcode_tool *tool, const plenum_gcode_options *o,
 	const char *name = tool->drill ? "drill" : "the spot drill";
 	char num_txt[16] = "";
 	if (tool->drill)
-		snprintf(num_txt, sizeof num_txt, " #%d", tool->drill);
+		snprintf(num_txt, sizeof num_txt, " %s", DRILL_NAME(tool->drill));
 	tool->rpm = o->rpm > 0 ? o->rpm : cut->surface_speed * 60.0 / (M_PI * tool->diameter);
 	tool->rpm = floor(tool->rpm + 0.5);
 	if (tool->rpm < PLENUM_GCODE_RPM_MIN || tool->rpm > PLENUM_GCODE_RPM_MAX)
@@ -715,10 +719,10 @@ static void speed_warning(const plenum_gcode_plan *p, const plenum_gcode_options
 	double v = p->surface_speed * 60.0;
 	locale_t old = plenum_c_locale_push();
 	snprintf(msg, sizeof msg,
-	         "at %.0f rev/min drills #%d-#%d (%.2f-%.2f mm) cut at %.1f-%.1f m/min at the rim, "
+	         "at %.0f rev/min drills %s-%s (%.2f-%.2f mm) cut at %.1f-%.1f m/min at the rim, "
 	         "%.1f-%.1f times the %.2f m/min of %s; %s: a spindle speed of %.0f-%.0f rev/min "
 	         "keeps to it",
-	         o->rpm, lo->drill, hi->drill, lo->diameter * 1e3, hi->diameter * 1e3,
+	         o->rpm, DRILL_NAME(lo->drill), DRILL_NAME(hi->drill), lo->diameter * 1e3, hi->diameter * 1e3,
 	         M_PI * lo->diameter * o->rpm, M_PI * hi->diameter * o->rpm, p->speed_ratio_min,
 	         p->speed_ratio_max, v, plenum_gcode_material_to_string(p->material),
 	         p->speed_ratio_max > PLENUM_GCODE_SPEED_WARN
@@ -806,8 +810,8 @@ int plenum_gcode_plan_make(plenum_gcode_plan *out, const plenum_design *d,
 		                          : p.thickness + o.point_factor * tool->diameter + o.breakthrough;
 		if (tool->depth > 3 * p.thickness) {
 			rc = plenum_error(PLENUM_EINPUT,
-			                  "depth %s for drill #%d is more than 3 x the stock thickness %s",
-			                  mm(b1, sizeof b1, tool->depth), tool->drill,
+			                  "depth %s for drill %s is more than 3 x the stock thickness %s",
+			                  mm(b1, sizeof b1, tool->depth), DRILL_NAME(tool->drill),
 			                  mm(b2, sizeof b2, p.thickness));
 			goto done;
 		}
@@ -1078,7 +1082,7 @@ static const char *tool_name(char *buf, size_t n, const plenum_gcode_tool *t)
 {
 	char a[48];
 	if (t->drill)
-		snprintf(buf, n, "drill #%d, %s mm", t->drill, num(a, sizeof a, t->diameter * 1e3, 4));
+		snprintf(buf, n, "drill %s, %s mm", DRILL_NAME(t->drill), num(a, sizeof a, t->diameter * 1e3, 4));
 	else
 		snprintf(buf, n, "the 1/8 in 90 deg spot drill");
 	return buf;
@@ -1190,7 +1194,8 @@ static void drill_tool(writer *w, const plenum_design *d, const plenum_gcode_too
 		size_t idx = p->order[t->first + k];
 		const plenum_hole *h = &d->holes[idx];
 		double x = h->x - p->origin_x, y = h->y - p->origin_y;
-		commentf(w, "hole %zu: drill #%d, design hole %d", t->first + k + 1, h->drill, h->id);
+		commentf(w, "hole %zu: drill %s, design hole %d", t->first + k + 1, DRILL_NAME(h->drill),
+		         h->id);
 		if (!lcnc) {
 			hole_moves(w, t, x, y, k == 0);
 			continue;
@@ -1370,8 +1375,8 @@ static void header(writer *w, const plenum_design *d, size_t t0, size_t t1, int 
 			         feed_txt(w, c, sizeof c, tl->feed), u);
 			continue;
 		}
-		commentf(w, "T%d: drill #%d, %s mm = %.4f in, %zu %s, depth %s %s, S%.0f, F%s %s/min",
-		         tl->number, tl->drill, num(a, sizeof a, tl->diameter * 1e3, 4),
+		commentf(w, "T%d: drill %s, %s mm = %.4f in, %zu %s, depth %s %s, S%.0f, F%s %s/min",
+		         tl->number, DRILL_NAME(tl->drill), num(a, sizeof a, tl->diameter * 1e3, 4),
 		         plenum_drill_inches(tl->drill), tl->count, tl->count == 1 ? "hole" : "holes",
 		         len_txt(w, b, sizeof b, tl->depth), u, tl->rpm, feed_txt(w, c, sizeof c, tl->feed), u);
 	}
@@ -1515,8 +1520,8 @@ int plenum_gcode_tool_table(plenum_buf *out, const plenum_gcode_plan *plan,
 		num(dia, sizeof dia, tl->diameter * scale, mm_units ? 4 : 5);
 		old = plenum_c_locale_push();
 		if (tl->drill)
-			n = snprintf(line, sizeof line, "T%d P%d Z0 D%s ;drill #%d %.4f in %.4f mm\n", tl->number,
-			             tl->number, dia, tl->drill, plenum_drill_inches(tl->drill),
+			n = snprintf(line, sizeof line, "T%d P%d Z0 D%s ;drill %s %.4f in %.4f mm\n", tl->number,
+			             tl->number, dia, DRILL_NAME(tl->drill), plenum_drill_inches(tl->drill),
 			             tl->diameter * 1e3);
 		else
 			n = snprintf(line, sizeof line, "T%d P%d Z0 D%s ;1/8 in 90 deg spot drill\n",

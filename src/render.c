@@ -779,6 +779,7 @@ static void title_lines(layout *L, const char *pages_line)
 	add_title(L, FS_TEXT, 1, 0, "Print at 100 % (Actual size). Measure both rulers before drilling.");
 	add_title(L, FS_TEXT, 0, 0, "Seen from the drilled (top) side: +x right, +y away from you.");
 	add_title(L, FS_TEXT, 0, 0, "Centre-punch every cross; the hole numbers give the drilling order.");
+	add_title(L, FS_TEXT, 0, 0, "Clamp the sheet on a scrap backing board so the drills exit clean.");
 	if (L->nviolations) {
 		fmt(b, sizeof b, "INVALID DESIGN, drawn with --force: %zu problem%s, marked in red",
 		    L->nviolations, L->nviolations == 1 ? "" : "s");

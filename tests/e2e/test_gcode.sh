@@ -685,3 +685,14 @@ for opt in --dialect --units --origin --thickness --depth --safe-z --retract-z -
 	expect_out "$opt"
 done
 end
+
+# A metric twist drill is named as a maker buys it, 2.5mm, never by its
+# tool code (125).
+begin gcode/metric-drill-names
+"$PLENUM" convert "$ROOT/designs/small.xml" -o - | sed 's/drill="#40"/drill="2.5mm"/; s/drills="#40-#25"/drills="#40-#25,2.5mm"/' > "$T/metric.xml"
+run gcode "$T/metric.xml" --tool-length same -o "$T/metric.ngc" --tool-table "$T/metric.tbl"
+expect_status 0
+grep -q "(T125: drill 2.5mm, 2.5 mm" "$T/metric.ngc" || fail "no 2.5mm in the tool list: $(grep T125 "$T/metric.ngc" | head -2)"
+grep -q "drill #125" "$T/metric.ngc" "$T/metric.tbl" && fail "a metric drill named by its code"
+grep -q "^T125 P125 Z0 D2.5 ;drill 2.5mm" "$T/metric.tbl" || fail "tool table: $(grep T125 "$T/metric.tbl")"
+end

@@ -339,6 +339,7 @@ run template "$ROOT/designs/default.xml" -o "$T/valve.pdf"
 expect_status 0
 pdftotext "$T/valve.pdf" - | grep -q "Valve: 130 Pa (13.3 mmH2O) above ambient, recommended; open 130 Pa" ||
 	fail "no recommended setting: $(pdftotext "$T/valve.pdf" - | grep -i valve)"
+pdftotext "$T/valve.pdf" - | grep -q "Clamp the sheet on a scrap backing board" || fail "no backing-board note"
 run template "$ROOT/designs/small.xml" --pressure 9mmH2O -o "$T/valve2.pdf"
 expect_status 0
 pdftotext "$T/valve2.pdf" - | grep -q "Valve: 88 Pa (9.0 mmH2O) above ambient, as given; open 2270 Pa" ||
