@@ -531,7 +531,7 @@ void plenum_model_accel(const plenum_model *m, double x, double y, double vx, do
 {
 	uint64_t sig;
 	double md2;
-	plenum_model_accel_grid(m, x, y, ax, ay, &sig, &md2);
+	plenum_model_accel_point_(m, x, y, ax, ay, &sig, &md2);
 	*ax -= m->gamma * vx;
 	*ay -= m->gamma * vy;
 }

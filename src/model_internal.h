@@ -140,15 +140,6 @@ static inline void plenum_model_accel_all(const plenum_model *m, double x, doubl
 {
 	double sx = 0.0, sy = 0.0, mn = m->rc2;
 	uint64_t s = 0;
-	if (m->kind == PLENUM_MODEL_DRIVEN) {
-		for (size_t j = 0; j < m->n; j++)
-			s += plenum_model_jet_driven_(m, j, x, y, &sx, &sy) ? m->key[j] : 0u;
-		*ax = sx - m->w2 * x;
-		*ay = sy - m->w2 * y;
-		*sig = s;
-		*md2 = mn;
-		return;
-	}
 	for (size_t j = 0; j < m->n; j++) {
 		double dx = x - m->hx[j];
 		double dy = y - m->hy[j];
@@ -179,15 +170,6 @@ static inline void plenum_model_accel_grid(const plenum_model *m, double x, doub
 	const uint32_t *list = plenum_model_cell(m, x, y, &cnt);
 	double sx = 0.0, sy = 0.0, mn = m->rc2;
 	uint64_t s = 0;
-	if (m->kind == PLENUM_MODEL_DRIVEN) {
-		for (uint32_t i = 0; i < cnt; i++)
-			s += plenum_model_jet_driven_(m, list[i], x, y, &sx, &sy) ? m->key[list[i]] : 0u;
-		*ax = sx - m->w2 * x;
-		*ay = sy - m->w2 * y;
-		*sig = s;
-		*md2 = mn;
-		return;
-	}
 	for (uint32_t i = 0; i < cnt; i++) {
 		uint32_t j = list[i];
 		double dx = x - m->hx[j];
@@ -207,6 +189,35 @@ static inline void plenum_model_accel_grid(const plenum_model *m, double x, doub
 	*ay = sy - m->w2 * y;
 	*sig = s;
 	*md2 = mn;
+}
+
+/* The driven model's acceleration through the cell's candidate list; *md2
+ * is rc2 (its steps are never split). */
+static inline void plenum_model_accel_driven_(const plenum_model *m, double x, double y,
+                                              double *ax, double *ay, uint64_t *sig, double *md2)
+{
+	uint32_t cnt;
+	const uint32_t *list = plenum_model_cell(m, x, y, &cnt);
+	double sx = 0.0, sy = 0.0;
+	uint64_t s = 0;
+	for (uint32_t i = 0; i < cnt; i++)
+		s += plenum_model_jet_driven_(m, list[i], x, y, &sx, &sy) ? m->key[list[i]] : 0u;
+	*ax = sx - m->w2 * x;
+	*ay = sy - m->w2 * y;
+	*sig = s;
+	*md2 = m->rc2;
+}
+
+/* The acceleration of whichever model m is, for the integrators that serve
+ * more than one; the physical model's own hot paths call
+ * plenum_model_accel_grid and plenum_model_accel_all directly. */
+static inline void plenum_model_accel_point_(const plenum_model *m, double x, double y,
+                                             double *ax, double *ay, uint64_t *sig, double *md2)
+{
+	if (m->kind == PLENUM_MODEL_DRIVEN)
+		plenum_model_accel_driven_(m, x, y, ax, ay, sig, md2);
+	else
+		plenum_model_accel_grid(m, x, y, ax, ay, sig, md2);
 }
 
 #endif

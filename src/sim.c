@@ -353,7 +353,7 @@ void plenum_verlet_resolve_end_(plenum_state *s, const plenum_model *m, double h
 
 static void start_common(plenum_state *s, const plenum_model *m)
 {
-	plenum_model_accel_grid(m, s->x, s->y, &s->ax, &s->ay, &s->sig, &s->md2);
+	plenum_model_accel_point_(m, s->x, s->y, &s->ax, &s->ay, &s->sig, &s->md2);
 }
 
 static void step_verlet(plenum_state *s, const plenum_model *m, double dt, plenum_event_fn ev,
@@ -399,7 +399,7 @@ static void step_verlet_plain(plenum_state *s, const plenum_model *m, double dt,
 	double vhx = s->vx + hh * ax, vhy = s->vy + hh * ay;
 	s->x += dt * vhx;
 	s->y += dt * vhy;
-	plenum_model_accel_grid(m, s->x, s->y, &s->ax, &s->ay, &s->sig, &md2);
+	plenum_model_accel_point_(m, s->x, s->y, &s->ax, &s->ay, &s->sig, &md2);
 	s->vx = vhx + hh * s->ax;
 	s->vy = vhy + hh * s->ay;
 	if (m->gamma != 0.0) {
@@ -428,7 +428,7 @@ static void step_paper(plenum_state *s, const plenum_model *m, double dt, plenum
 	s->vy += 0.5 * dt * ay;
 	s->x += dt * s->vx;
 	s->y += dt * s->vy;
-	plenum_model_accel_grid(m, s->x, s->y, &s->ax, &s->ay, &s->sig, &md2);
+	plenum_model_accel_point_(m, s->x, s->y, &s->ax, &s->ay, &s->sig, &md2);
 	s->t += dt;
 	step_end_events(m, px, py, psig, s, ev, payload);
 }
