@@ -13,8 +13,8 @@ echo "== a random layout (seed 1), checked and converted"
 echo "== designs/default.xml"
 "$plenum" check designs/default.xml
 
-# The search: 600 evaluations of 64 releases x 30 s on every core, about
-# 20 s on two idle cores; --time keeps `make run` within its two minutes on
+# The search: 600 evaluations of 64 releases x 30 s over the valve curve on
+# every core, about 45 s on two idle cores; --time keeps `make run` within its two minutes on
 # a busy machine, writing the best design found by then.
 echo "== optimise designs/default.xml -> templates/default-optimised.xml"
 "$plenum" optimise designs/default.xml --evals 600 --releases 64 --duration 30s --seed 1 \
