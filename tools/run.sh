@@ -14,8 +14,8 @@ echo "== designs/default.xml"
 "$plenum" check designs/default.xml
 
 # The search: 600 evaluations of 64 releases x 30 s over the valve curve on
-# every core, about 45 s on two idle cores; --time keeps `make run` within its two minutes on
-# a busy machine, writing the best design found by then.
+# every core, about 45 s on two idle cores; --time keeps `make run` within
+# its two minutes on a busy machine, writing the best design found by then.
 echo "== optimise designs/default.xml -> templates/default-optimised.xml"
 "$plenum" optimise designs/default.xml --evals 600 --releases 64 --duration 30s --seed 1 \
 	--time 80s --log build/default-optimised.tsv -o templates/default-optimised.xml
