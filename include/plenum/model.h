@@ -126,11 +126,11 @@ double plenum_model_plenum_pressure(const plenum_model *m); /* Pa absolute */
 double plenum_model_damping_rate(const plenum_model *m);  /* 1/s, omega / Q or 0 */
 
 /* Acceleration (m/s^2) of the tip at (x, y) moving with (vx, vy): the
- * restoring force -(m g / L) r, every jet whose cone covers the tip, and
- * damping.  At a hole's centre that hole's force is zero. */
+ * rigid pendulum's restoring force -(k / m) r, every jet whose cone
+ * covers the tip, and damping.  At a hole's centre that hole's force is zero. */
 void plenum_model_accel(const plenum_model *m, double x, double y, double vx, double vy,
                         double *ax, double *ay);
-/* Potential energy (J) at (x, y): (m g / L) |r|^2 / 2 plus each jet's cone
+/* Potential energy (J) at (x, y): k |r|^2 / 2 plus each jet's cone
  * potential. */
 double plenum_model_potential(const plenum_model *m, double x, double y);
 /* Total energy (J): kinetic plus potential. */
