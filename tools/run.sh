@@ -27,4 +27,4 @@ echo "== the workshop's files"
 "$plenum" template templates/default-optimised.xml -o templates/default-optimised.svg
 "$plenum" gcode templates/default-optimised.xml -o templates/default-optimised.ngc
 echo "== templates/"
-ls -l templates/default-optimised.*
+ls -l templates/default-optimised*
