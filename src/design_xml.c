@@ -96,15 +96,21 @@ void plenum_xml_capture_error_(void *payload, xmlErrorPtr err)
 static pthread_once_t schema_once = PTHREAD_ONCE_INIT;
 static xmlSchemaPtr schema;
 
-static void schema_load(void)
+xmlSchemaPtr plenum_xml_schema_compile_(const char *xsd, unsigned long len)
 {
 	plenum_xml_harden();
-	xmlSchemaParserCtxtPtr pc =
-		xmlSchemaNewMemParserCtxt(plenum_design_schema, (int)plenum_design_schema_len);
+	xmlSchemaPtr out = NULL;
+	xmlSchemaParserCtxtPtr pc = xmlSchemaNewMemParserCtxt(xsd, (int)len);
 	if (pc) {
-		schema = xmlSchemaParse(pc);
+		out = xmlSchemaParse(pc);
 		xmlSchemaFreeParserCtxt(pc);
 	}
+	return out;
+}
+
+static void schema_load(void)
+{
+	schema = plenum_xml_schema_compile_(plenum_design_schema, plenum_design_schema_len);
 }
 
 /* ---- reading ---- */

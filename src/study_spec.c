@@ -83,13 +83,7 @@ static xmlSchemaPtr schema;
 
 static void schema_load(void)
 {
-	plenum_xml_harden();
-	xmlSchemaParserCtxtPtr pc =
-		xmlSchemaNewMemParserCtxt(plenum_study_schema, (int)plenum_study_schema_len);
-	if (pc) {
-		schema = xmlSchemaParse(pc);
-		xmlSchemaFreeParserCtxt(pc);
-	}
+	schema = plenum_xml_schema_compile_(plenum_study_schema, plenum_study_schema_len);
 }
 
 /* ---- reading ---- */

@@ -15,12 +15,6 @@
  * scored alike. */
 #define REPORT_STREAM 1
 
-/* The valve setting recommended for a scored layout, as pressure above
- * ambient (Pa): the one whose band scored best over the valve curve. */
-static double valve_setting(const plenum_eval_result *r)
-{
-	return r->recommended_pressure;
-}
 
 int plenum_study_random_design_(plenum_design *out, const plenum_study *s, size_t cell,
                                 unsigned task, int *placed_all)
@@ -165,6 +159,31 @@ int plenum_study_record_parse_(const char *data, size_t len, size_t *cell, unsig
 	return 0;
 }
 
+/* Scores d on the held-out release set into row, counting evaluations
+ * (the search's and this one) toward the progress line. */
+static int score_row(plenum_study_row_ *row, const plenum_design *d, const plenum_study *s,
+                     const plenum_study_task_options *o, long counted)
+{
+	plenum_eval_options eo = s->eval;
+	plenum_eval_result r;
+	eo.threads = o->threads;
+	eo.stream = REPORT_STREAM;
+	int rc = plenum_evaluate(&r, d, &eo);
+	if (rc < 0)
+		return rc;
+	if (o->evaluations)
+		__atomic_add_fetch(o->evaluations, counted, __ATOMIC_RELAXED);
+	row->ok = 1;
+	row->j = r.objective;
+	row->coverage = r.coverage;
+	row->lyapunov = r.lyapunov;
+	row->chaotic_fraction = r.chaotic_fraction;
+	row->free_swing = r.free_swing_fraction;
+	/* the setting whose band scored best over the valve curve */
+	row->valve_dp = r.recommended_pressure;
+	return 0;
+}
+
 static int run_random(plenum_buf *out, const plenum_study *s, size_t cell, unsigned task,
                       const plenum_study_task_options *o)
 {
@@ -183,21 +202,8 @@ static int run_random(plenum_buf *out, const plenum_study *s, size_t cell, unsig
 		goto done;
 	}
 	if (placed_all) {
-		plenum_eval_options eo = s->eval;
-		plenum_eval_result r;
-		eo.threads = o->threads;
-		eo.stream = REPORT_STREAM;
-		if ((rc = plenum_evaluate(&r, &d, &eo)) < 0)
+		if ((rc = score_row(&row, &d, s, o, 1)) < 0)
 			goto done;
-		if (o->evaluations)
-			__atomic_add_fetch(o->evaluations, 1, __ATOMIC_RELAXED);
-		row.ok = 1;
-		row.j = r.objective;
-		row.coverage = r.coverage;
-		row.lyapunov = r.lyapunov;
-		row.chaotic_fraction = r.chaotic_fraction;
-		row.free_swing = r.free_swing_fraction;
-		row.valve_dp = valve_setting(&r);
 		row.evaluations = 1;
 	}
 	rc = record(out, cell, task, &row, NULL);
@@ -256,21 +262,8 @@ static int run_optimised(plenum_buf *out, const plenum_study *s, size_t cell, un
 	}
 	if ((rc = plenum_optimiser_best(&best, opt)) < 0)
 		goto done;
-	plenum_eval_options eo = s->eval;
-	plenum_eval_result r;
-	eo.threads = o->threads;
-	eo.stream = REPORT_STREAM;
-	if ((rc = plenum_evaluate(&r, &best, &eo)) < 0)
+	if ((rc = score_row(&row, &best, s, o, 2)) < 0)
 		goto done;
-	if (o->evaluations)
-		__atomic_add_fetch(o->evaluations, 2, __ATOMIC_RELAXED);
-	row.ok = 1;
-	row.j = r.objective;
-	row.coverage = r.coverage;
-	row.lyapunov = r.lyapunov;
-	row.chaotic_fraction = r.chaotic_fraction;
-	row.free_swing = r.free_swing_fraction;
-	row.valve_dp = valve_setting(&r);
 	row.j_in_sample = res.j_in_sample;
 	row.evaluations = res.evaluations + 2;
 	if ((rc = plenum_design_write_xml(&best, &xml)) < 0)

@@ -5,6 +5,7 @@
 #ifndef PLENUM_XML_INTERNAL_H
 #define PLENUM_XML_INTERNAL_H
 #include <libxml/tree.h>
+#include <libxml/xmlschemas.h>
 #include <libxml/xmlerror.h>
 #include "plenum/common.h"
 /* Refuses a parsed document that carries a DTD, which the byte scan of
@@ -21,6 +22,10 @@ typedef struct {
 	xmlNodePtr node;
 } plenum_xml_capture_;
 void plenum_xml_capture_error_(void *payload, xmlErrorPtr err);
+/* Compiles an XML schema held in memory (len bytes) after hardening
+ * libxml2; NULL when it does not compile.  Each reader keeps its own under
+ * a pthread_once. */
+xmlSchemaPtr plenum_xml_schema_compile_(const char *xsd, unsigned long len);
 /* Appends s to b with &, <, > and " escaped for XML text and attributes;
  * 0, or negative when out of memory. */
 int plenum_xml_put_escaped_(plenum_buf *b, const char *s);
