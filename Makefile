@@ -7,7 +7,7 @@ CC      ?= cc
 CFLAGS  ?= -O2 -g
 LDFLAGS ?=
 BUILD   ?= build
-# MPI=1 builds the study's MPI transport (src/study_mpi.c) with Open MPI's
+# MPI=1 builds the study's MPI transport (src/study/study_mpi.c) with Open MPI's
 # mpicc into its own folder, so the default and sanitizer builds never see
 # MPI.
 MPI     ?= 0
@@ -28,7 +28,7 @@ PLENUM_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE \
 	-ffp-contract=off -fno-fast-math -pthread -Iinclude -Isrc -MMD -MP $(MPI_DEFS)
 PLENUM_LIBS = $(PKG_LIBS) -lm -pthread
 
-LIB_SRC = $(sort $(filter-out $(if $(MPI_DEFS),,src/study_mpi.c),$(wildcard src/*.c)))
+LIB_SRC = $(sort $(filter-out src/cli/% $(if $(MPI_DEFS),,src/study/study_mpi.c),$(wildcard src/*/*.c)))
 CLI_SRC = $(sort $(wildcard src/cli/*.c))
 TEST_SRC = $(sort $(wildcard tests/unit/test_*.c))
 BENCH_SRC = $(sort $(wildcard tests/bench/bench_*.c))

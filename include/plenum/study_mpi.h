@@ -1,5 +1,5 @@
 /* plenum/study_mpi.h: a study over the ranks of an MPI job (Open MPI), in
- * builds made with `make MPI=1` only (src/study_mpi.c); plenum.h does not
+ * builds made with `make MPI=1` only (src/study/study_mpi.c); plenum.h does not
  * include it.  Rank 0 reads the spec, hands it to the other ranks, runs
  * plenum_study_run with the transport below and alone writes the output;
  * every other rank computes the tasks it is sent until told to stop.

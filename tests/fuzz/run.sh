@@ -13,7 +13,7 @@ flags="-std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 -ffp-contract
 libs="$(pkg-config --libs nlopt cairo libxml-2.0 fftw3 libpng) -lm"
 make --no-print-directory build/gen/schema_xsd.c build/gen/study_xsd.c >/dev/null
 # The MPI transport is built only by `make MPI=1`.
-lib=$(ls src/*.c | grep -v '^src/study_mpi\.c$')
+lib=$(ls src/*/*.c | grep -v '^src/cli/' | grep -v '^src/study/study_mpi\.c$')
 for h in tests/fuzz/fuzz_*.c; do
 	name=$(basename "$h" .c)
 	echo "== $name ($secs s)"

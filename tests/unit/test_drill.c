@@ -1,6 +1,6 @@
 /* tests/unit/test_drill.c: the number drill table against the ANSI/ASME
  * B94.11M wire-gauge sizes (written out here from the standard's decimal-inch
- * column, independently of src/drill.c), lookup by name and nearest sizes. */
+ * column, independently of src/design/drill.c), lookup by name and nearest sizes. */
 #include "harness.h"
 #include "plenum.h"
 

@@ -605,7 +605,7 @@ static void TEST_split_programs(void)
 }
 
 /* The template numbers its holes by plenum_gcode_drill_order from the
- * sheet centre (src/render.c); every program drills in that order. */
+ * sheet centre (src/make/render.c); every program drills in that order. */
 static void TEST_order_independent_of_origin(void)
 {
 	plenum_design d;

@@ -5,7 +5,7 @@
  * pressure or a fixed flow through the orifice equation, where every added
  * or enlarged hole weakens every jet. */
 #include "harness.h"
-#include "model_internal.h"
+#include "sim/model_internal.h"
 #include "plenum.h"
 
 #define IN 0.0254

@@ -8,7 +8,7 @@
 #include <png.h>
 #include "harness.h"
 #include "plenum.h"
-#include "render_internal.h"
+#include "make/render_internal.h"
 
 #define MM 1e-3
 #define IN 0.0254

@@ -5,7 +5,7 @@
  * that read back, the quantiles of the summary, and the named initialisers. */
 #include "harness.h"
 #include "plenum.h"
-#include "study_internal.h"
+#include "study/study_internal.h"
 
 static const char *spec_a =
 	"<?xml version=\"1.0\"?>\n"

@@ -1,0 +1,597 @@
+/* src/design/design_xml.c: design files in XML (namespace urn:plenum:design:1),
+ * validated against designs/plenum-design.xsd (compiled into the library)
+ * before they are read.  Hostile input is refused: no DOCTYPE and so no
+ * entity declarations, no network, no external resources, bounded sizes. */
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <libxml/parser.h>
+#include <libxml/tree.h>
+#include <libxml/xmlschemas.h>
+#include <libxml/xmlerror.h>
+#include "plenum/common.h"
+#include "plenum/design_io.h"
+#include "plenum/drill.h"
+#include "plenum/units.h"
+#include "util/xml_internal.h"
+
+extern const char plenum_design_schema[];
+extern const unsigned long plenum_design_schema_len;
+
+/* ---- hardening shared by every XML reader ---- */
+
+static xmlParserInputPtr refuse_loader(const char *url, const char *id, xmlParserCtxtPtr ctxt)
+{
+	(void)id;
+	(void)ctxt;
+	(void)url;
+	return NULL;
+}
+
+static pthread_once_t harden_once = PTHREAD_ONCE_INIT;
+
+static void harden(void)
+{
+	xmlInitParser();
+	xmlSetExternalEntityLoader(refuse_loader);
+}
+
+void plenum_xml_harden(void)
+{
+	pthread_once(&harden_once, harden);
+}
+
+int plenum_xml_refuse_doctype(const char *data, size_t len, const char *name)
+{
+	static const char *const bad[] = {"<!DOCTYPE", "<!ENTITY", "<!ELEMENT", "<!ATTLIST"};
+	size_t line = 1;
+	for (size_t i = 0; i < len; i++) {
+		if (data[i] == '\n')
+			line++;
+		if (data[i] != '<' || i + 1 >= len || data[i + 1] != '!')
+			continue;
+		for (size_t k = 0; k < sizeof bad / sizeof *bad; k++) {
+			size_t n = strlen(bad[k]);
+			if (i + n <= len && !memcmp(data + i, bad[k], n))
+				return plenum_error(PLENUM_EINPUT,
+				                    "%s:%zu: document type declarations are refused "
+				                    "(they can declare entities that read other files or expand "
+				                    "without bound); remove the <!DOCTYPE ...> block",
+				                    name, line);
+		}
+	}
+	return 0;
+}
+
+int plenum_xml_refuse_dtd_(const xmlDoc *doc, const char *name)
+{
+	if (doc->intSubset || doc->extSubset)
+		return plenum_error(PLENUM_EINPUT,
+		                    "%s: document type declarations are refused (they can declare "
+		                    "entities that read other files or expand without bound); remove "
+		                    "the <!DOCTYPE ...> block", name);
+	return 0;
+}
+
+/* ---- errors from libxml2 ---- */
+
+void plenum_xml_capture_error_(void *payload, xmlErrorPtr err)
+{
+	plenum_xml_capture_ *c = payload;
+	if (c->have || !err || err->level < XML_ERR_ERROR)
+		return;
+	c->have = 1;
+	c->line = err->line;
+	c->node = err->node;
+	snprintf(c->message, sizeof c->message, "%s", err->message ? err->message : "error");
+	size_t n = strlen(c->message);
+	while (n && (c->message[n - 1] == '\n' || c->message[n - 1] == ' '))
+		c->message[--n] = '\0';
+}
+
+/* ---- the schema, compiled once ---- */
+
+static pthread_once_t schema_once = PTHREAD_ONCE_INIT;
+static xmlSchemaPtr schema;
+
+xmlSchemaPtr plenum_xml_schema_compile_(const char *xsd, unsigned long len)
+{
+	plenum_xml_harden();
+	xmlSchemaPtr out = NULL;
+	xmlSchemaParserCtxtPtr pc = xmlSchemaNewMemParserCtxt(xsd, (int)len);
+	if (pc) {
+		out = xmlSchemaParse(pc);
+		xmlSchemaFreeParserCtxt(pc);
+	}
+	return out;
+}
+
+static void schema_load(void)
+{
+	schema = plenum_xml_schema_compile_(plenum_design_schema, plenum_design_schema_len);
+}
+
+/* ---- reading ---- */
+
+typedef struct {
+	const char *file;
+	xmlNodePtr node;
+} reader;
+
+static int node_line(xmlNodePtr n)
+{
+	return (int)xmlGetLineNo(n);
+}
+
+static int fail_at(const reader *r, const char *attr, const char *fmt, const char *detail)
+{
+	(void)fmt;
+	return plenum_error(PLENUM_EINPUT, "%s:%d: element '%s': attribute '%s': %s", r->file,
+	                    node_line(r->node), (const char *)r->node->name, attr, detail);
+}
+
+/* Reads attribute attr as quantity q into *out when present.  Returns 0 when
+ * absent or read, PLENUM_EINPUT otherwise. */
+static int read_qty(const reader *r, const char *attr, plenum_quantity q, double *out)
+{
+	xmlChar *v = xmlGetNoNsProp(r->node, (const xmlChar *)attr);
+	if (!v)
+		return 0;
+	int rc = plenum_parse_quantity(out, (const char *)v, q);
+	xmlFree(v);
+	if (rc < 0) {
+		char msg[1024];
+		snprintf(msg, sizeof msg, "%s", plenum_error_message());
+		return fail_at(r, attr, NULL, msg);
+	}
+	return 0;
+}
+
+static int read_number(const reader *r, const char *attr, double *out)
+{
+	xmlChar *v = xmlGetNoNsProp(r->node, (const xmlChar *)attr);
+	if (!v)
+		return 0;
+	int rc = plenum_parse_number(out, (const char *)v);
+	xmlFree(v);
+	if (rc < 0) {
+		char msg[1024];
+		snprintf(msg, sizeof msg, "%s", plenum_error_message());
+		return fail_at(r, attr, NULL, msg);
+	}
+	return 0;
+}
+
+/* rod-mass, or when it is absent the default share of the mass just read. */
+static int read_rod_mass(const reader *r, plenum_pendulum *p)
+{
+	xmlChar *v = xmlGetNoNsProp(r->node, (const xmlChar *)"rod-mass");
+	if (!v) {
+		p->rod_mass = PLENUM_ROD_MASS_DEFAULT(p->mass);
+		return 0;
+	}
+	xmlFree(v);
+	return read_qty(r, "rod-mass", PLENUM_QTY_MASS, &p->rod_mass);
+}
+
+static int read_uint(const reader *r, const char *attr, unsigned long long max,
+                     unsigned long long *out)
+{
+	xmlChar *v = xmlGetNoNsProp(r->node, (const xmlChar *)attr);
+	if (!v)
+		return 0;
+	int rc = plenum_parse_uint(out, (const char *)v);
+	xmlFree(v);
+	if (rc < 0 || *out > max) {
+		char msg[128];
+		snprintf(msg, sizeof msg, "expected a whole number from 0 to %llu", max);
+		return fail_at(r, attr, NULL, msg);
+	}
+	return 0;
+}
+
+static int read_text(const reader *r, const char *attr, char *out, size_t n)
+{
+	xmlChar *v = xmlGetNoNsProp(r->node, (const xmlChar *)attr);
+	if (!v)
+		return 0;
+	size_t len = strlen((const char *)v);
+	int bad = len >= n;
+	for (size_t i = 0; i < len && !bad; i++)
+		bad = (unsigned char)v[i] < 0x20;
+	if (!bad)
+		memcpy(out, v, len + 1);
+	xmlFree(v);
+	if (bad) {
+		char msg[128];
+		snprintf(msg, sizeof msg, "must be at most %zu characters with no control characters",
+		         n - 1);
+		return fail_at(r, attr, NULL, msg);
+	}
+	return 0;
+}
+
+static int read_drill(const reader *r, const char *attr, int *out)
+{
+	xmlChar *v = xmlGetNoNsProp(r->node, (const xmlChar *)attr);
+	if (!v)
+		return 0;
+	int rc = plenum_drill_parse(out, (const char *)v);
+	xmlFree(v);
+	if (rc < 0) {
+		char msg[1024];
+		snprintf(msg, sizeof msg, "%s", plenum_error_message());
+		return fail_at(r, attr, NULL, msg);
+	}
+	return 0;
+}
+
+static int read_drill_list(const reader *r, plenum_drill_set *out)
+{
+	xmlChar *v = xmlGetNoNsProp(r->node, (const xmlChar *)"drills");
+	if (!v)
+		return 0;
+	int rc = plenum_drill_set_parse(out, (const char *)v);
+	xmlFree(v);
+	if (rc < 0) {
+		char msg[1024];
+		snprintf(msg, sizeof msg, "%s", plenum_error_message());
+		return fail_at(r, "drills", NULL, msg);
+	}
+	return 0;
+}
+
+static int is_ours(xmlNodePtr n, const char *name)
+{
+	return n->type == XML_ELEMENT_NODE && n->ns && n->ns->href &&
+	       !strcmp((const char *)n->ns->href, PLENUM_DESIGN_NS) &&
+	       (!name || !strcmp((const char *)n->name, name));
+}
+
+/* Reads one element of the design (not holes).  Used for reading and, when
+ * the schema objects, to say precisely what is wrong with an attribute. */
+static int read_element(const reader *r, plenum_design *d)
+{
+	const char *n = (const char *)r->node->name;
+	int rc = 0;
+	if (!strcmp(n, "design")) {
+		if ((rc = read_text(r, "name", d->name, sizeof d->name)) < 0)
+			return rc;
+		if ((rc = read_text(r, "date", d->date, sizeof d->date)) < 0)
+			return rc;
+	} else if (!strcmp(n, "sheet")) {
+		if ((rc = read_qty(r, "width", PLENUM_QTY_LENGTH, &d->sheet.width)) < 0 ||
+		    (rc = read_qty(r, "height", PLENUM_QTY_LENGTH, &d->sheet.height)) < 0 ||
+		    (rc = read_qty(r, "thickness", PLENUM_QTY_LENGTH, &d->sheet.thickness)) < 0 ||
+		    (rc = read_text(r, "material", d->sheet.material, sizeof d->sheet.material)) < 0)
+			return rc;
+	} else if (!strcmp(n, "array")) {
+		xmlChar *shape = xmlGetNoNsProp(r->node, (const xmlChar *)"shape");
+		if (shape) {
+			rc = plenum_region_shape_from_string(&d->region.shape, (const char *)shape);
+			xmlFree(shape);
+			if (rc < 0) {
+				char msg[512];
+				snprintf(msg, sizeof msg, "%s", plenum_error_message());
+				return fail_at(r, "shape", NULL, msg);
+			}
+		}
+		if ((rc = read_qty(r, "width", PLENUM_QTY_LENGTH, &d->region.width)) < 0 ||
+		    (rc = read_qty(r, "height", PLENUM_QTY_LENGTH, &d->region.height)) < 0 ||
+		    (rc = read_qty(r, "radius", PLENUM_QTY_LENGTH, &d->region.radius)) < 0 ||
+		    (rc = read_qty(r, "min-spacing", PLENUM_QTY_LENGTH, &d->min_spacing)) < 0 ||
+		    (rc = read_drill_list(r, &d->drills)) < 0)
+			return rc;
+		unsigned long long k = (unsigned long long)d->max_drills;
+		if ((rc = read_uint(r, "max-drills", PLENUM_DRILL_CODE_MAX, &k)) < 0)
+			return rc;
+		d->max_drills = (int)k;
+	} else if (!strcmp(n, "pendulum")) {
+		if ((rc = read_qty(r, "length", PLENUM_QTY_LENGTH, &d->pendulum.length)) < 0 ||
+		    (rc = read_qty(r, "mass", PLENUM_QTY_MASS, &d->pendulum.mass)) < 0 ||
+		    (rc = read_rod_mass(r, &d->pendulum)) < 0 ||
+		    (rc = read_qty(r, "cone-radius", PLENUM_QTY_LENGTH, &d->pendulum.cone_radius)) < 0 ||
+		    (rc = read_qty(r, "cone-half-angle", PLENUM_QTY_ANGLE,
+		                   &d->pendulum.cone_half_angle)) < 0)
+			return rc;
+	} else if (!strcmp(n, "air")) {
+		xmlChar *supply = xmlGetNoNsProp(r->node, (const xmlChar *)"supply");
+		if (supply) {
+			rc = plenum_supply_from_string(&d->air.supply, (const char *)supply);
+			xmlFree(supply);
+			if (rc < 0) {
+				char msg[512];
+				snprintf(msg, sizeof msg, "%s", plenum_error_message());
+				return fail_at(r, "supply", NULL, msg);
+			}
+		}
+		if ((rc = read_qty(r, "plenum-pressure", PLENUM_QTY_PRESSURE, &d->air.plenum_pressure)) < 0 ||
+		    (rc = read_qty(r, "ambient-pressure", PLENUM_QTY_PRESSURE, &d->air.ambient_pressure)) < 0 ||
+		    (rc = read_qty(r, "density", PLENUM_QTY_DENSITY, &d->air.density)) < 0 ||
+		    (rc = read_qty(r, "gravity", PLENUM_QTY_ACCEL, &d->air.gravity)) < 0 ||
+		    (rc = read_qty(r, "flow", PLENUM_QTY_FLOW, &d->air.flow)) < 0 ||
+		    (rc = read_number(r, "discharge", &d->air.discharge)) < 0)
+			return rc;
+	} else if (!strcmp(n, "calibration")) {
+		plenum_calibration *c = &d->calibration;
+		c->present = 1;
+		if ((rc = read_drill(r, "drill", &c->drill)) < 0 ||
+		    (rc = read_qty(r, "pressure", PLENUM_QTY_PRESSURE, &c->pressure)) < 0 ||
+		    (rc = read_qty(r, "deflection", PLENUM_QTY_LENGTH, &c->deflection)) < 0 ||
+		    (rc = read_number(r, "halving", &c->halving)) < 0)
+			return rc;
+	} else if (!strcmp(n, "provenance")) {
+		plenum_provenance *p = &d->provenance;
+		unsigned long long u;
+		p->present = 1;
+		if ((rc = read_text(r, "algorithm", p->algorithm, sizeof p->algorithm)) < 0 ||
+		    (rc = read_text(r, "version", p->version, sizeof p->version)) < 0)
+			return rc;
+		u = p->seed;
+		if ((rc = read_uint(r, "seed", ~0ull, &u)) < 0)
+			return rc;
+		p->seed = u;
+		u = (unsigned long long)p->evaluations;
+		if ((rc = read_uint(r, "evaluations", 1ull << 62, &u)) < 0)
+			return rc;
+		p->evaluations = (long)u;
+		u = (unsigned long long)p->releases;
+		if ((rc = read_uint(r, "releases", 1u << 30, &u)) < 0)
+			return rc;
+		p->releases = (int)u;
+		if ((rc = read_number(r, "j-in-sample", &p->j_in_sample)) < 0 ||
+		    (rc = read_number(r, "j-held-out", &p->j_held_out)) < 0 ||
+		    (rc = read_qty(r, "duration", PLENUM_QTY_DURATION, &p->duration)) < 0)
+			return rc;
+	} else if (!strcmp(n, "hole")) {
+		unsigned long long id = 0;
+		double x = 0, y = 0;
+		int drill = 0;
+		if ((rc = read_uint(r, "id", 2147483647ull, &id)) < 0 ||
+		    (rc = read_qty(r, "x", PLENUM_QTY_LENGTH, &x)) < 0 ||
+		    (rc = read_qty(r, "y", PLENUM_QTY_LENGTH, &y)) < 0 ||
+		    (rc = read_drill(r, "drill", &drill)) < 0)
+			return rc;
+		if (id == 0)
+			return fail_at(r, "id", NULL, "hole ids must be positive whole numbers");
+		return plenum_design_add_hole(d, (int)id, x, y, drill);
+	}
+	return 0;
+}
+
+/* Says what the schema objected to, in plenum's words when the fault is in a
+ * value that plenum's own readers can explain. */
+static int schema_failure(const char *file, const plenum_xml_capture_ *c)
+{
+	if (c->node && c->node->type == XML_ELEMENT_NODE && is_ours(c->node, NULL)) {
+		plenum_design scratch;
+		plenum_design_init(&scratch);
+		reader r = {file, c->node};
+		int rc = read_element(&r, &scratch);
+		plenum_design_free(&scratch);
+		if (rc < 0)
+			return rc;
+	}
+	/* libxml2 names elements as {namespace}name; plain names read better. */
+	char msg[512];
+	size_t o = 0;
+	for (const char *p = c->message; *p && o + 1 < sizeof msg; p++) {
+		if (*p == '{') {
+			const char *q = strchr(p, '}');
+			if (q) {
+				p = q;
+				continue;
+			}
+		}
+		msg[o++] = *p;
+	}
+	msg[o] = '\0';
+	int line = c->line ? c->line : (c->node ? node_line(c->node) : 0);
+	return plenum_error(PLENUM_EINPUT, "%s:%d: %s", file, line, msg);
+}
+
+int plenum_design_parse_xml(plenum_design *out, const char *data, size_t len,
+                            const char *name, const plenum_load_options *opts)
+{
+	(void)opts;
+	plenum_design_init(out);
+	xmlDocPtr doc = NULL;
+	xmlSchemaValidCtxtPtr vc = NULL;
+	plenum_xml_capture_ cap = {0};
+	int rc = 0;
+	plenum_xml_harden();
+	if (len == 0)
+		return plenum_error(PLENUM_EINPUT, "%s: the file is empty, not a design", name);
+	if (len > INT32_MAX)
+		return plenum_error(PLENUM_EINPUT, "%s: too large", name);
+	if ((rc = plenum_xml_refuse_doctype(data, len, name)) < 0)
+		return rc;
+	xmlSetStructuredErrorFunc(&cap, plenum_xml_capture_error_);
+	doc = xmlReadMemory(data, (int)len, name, NULL,
+	                    XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
+	if (!doc || cap.have) {
+		rc = plenum_error(PLENUM_EINPUT, "%s:%d: not well-formed XML: %s", name, cap.line,
+		                  cap.have ? cap.message : "cannot parse");
+		goto done;
+	}
+	if ((rc = plenum_xml_refuse_dtd_(doc, name)) < 0)
+		goto done;
+	xmlNodePtr root = xmlDocGetRootElement(doc);
+	if (!root || !is_ours(root, "design")) {
+		const char *ns = root && root->ns && root->ns->href ? (const char *)root->ns->href : "";
+		rc = plenum_error(PLENUM_EINPUT,
+		                  "%s:%d: not a plenum design: the root element is '%s'%s%s%s, expected "
+		                  "'design' in namespace %s",
+		                  name, root ? node_line(root) : 1, root ? (const char *)root->name : "",
+		                  *ns ? " in namespace '" : (root ? " in no namespace" : ""), ns,
+		                  *ns ? "'" : "", PLENUM_DESIGN_NS);
+		goto done;
+	}
+	pthread_once(&schema_once, schema_load);
+	if (!schema) {
+		rc = plenum_error(PLENUM_EINPUT, "the built-in design schema does not compile");
+		goto done;
+	}
+	vc = xmlSchemaNewValidCtxt(schema);
+	if (!vc) {
+		rc = plenum_error(PLENUM_ENOMEM, "out of memory");
+		goto done;
+	}
+	xmlSchemaSetValidStructuredErrors(vc, plenum_xml_capture_error_, &cap);
+	if (xmlSchemaValidateDoc(vc, doc) != 0 || cap.have) {
+		rc = schema_failure(name, &cap);
+		goto done;
+	}
+	reader r = {name, root};
+	if ((rc = read_element(&r, out)) < 0)
+		goto done;
+	for (xmlNodePtr n = root->children; n; n = n->next) {
+		if (!is_ours(n, NULL))
+			continue;
+		if (!strcmp((const char *)n->name, "holes")) {
+			for (xmlNodePtr h = n->children; h; h = h->next) {
+				if (!is_ours(h, "hole"))
+					continue;
+				reader rh = {name, h};
+				if ((rc = read_element(&rh, out)) < 0)
+					goto done;
+			}
+		} else {
+			reader re = {name, n};
+			if ((rc = read_element(&re, out)) < 0)
+				goto done;
+		}
+	}
+done:
+	xmlSetStructuredErrorFunc(NULL, NULL);
+	if (vc)
+		xmlSchemaFreeValidCtxt(vc);
+	if (doc)
+		xmlFreeDoc(doc);
+	return rc;
+}
+
+/* ---- writing ---- */
+
+int plenum_xml_put_escaped_(plenum_buf *b, const char *s)
+{
+	int rc = 0;
+	for (; *s && rc == 0; s++) {
+		switch (*s) {
+		case '&': rc = plenum_buf_puts(b, "&amp;"); break;
+		case '<': rc = plenum_buf_puts(b, "&lt;"); break;
+		case '>': rc = plenum_buf_puts(b, "&gt;"); break;
+		case '"': rc = plenum_buf_puts(b, "&quot;"); break;
+		default: rc = plenum_buf_append(b, s, 1); break;
+		}
+	}
+	return rc;
+}
+
+static int put_qty(plenum_buf *b, const char *attr, double v, plenum_quantity q)
+{
+	char t[64];
+	return plenum_buf_printf(b, " %s=\"%s\"", attr, plenum_format_exact(t, sizeof t, v, q));
+}
+
+int plenum_design_write_xml(const plenum_design *d, plenum_buf *b)
+{
+	char t[64];
+	int rc = 0;
+#define TRY(x) do { if ((rc = (x)) < 0) return rc; } while (0)
+	TRY(plenum_buf_puts(b, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"));
+	TRY(plenum_buf_puts(b, "<design xmlns=\"" PLENUM_DESIGN_NS "\" name=\""));
+	TRY(plenum_xml_put_escaped_(b, d->name));
+	TRY(plenum_buf_puts(b, "\""));
+	if (d->date[0]) {
+		TRY(plenum_buf_puts(b, " date=\""));
+		TRY(plenum_xml_put_escaped_(b, d->date));
+		TRY(plenum_buf_puts(b, "\""));
+	}
+	TRY(plenum_buf_puts(b, ">\n  <sheet"));
+	TRY(put_qty(b, "width", d->sheet.width, PLENUM_QTY_LENGTH));
+	TRY(put_qty(b, "height", d->sheet.height, PLENUM_QTY_LENGTH));
+	TRY(put_qty(b, "thickness", d->sheet.thickness, PLENUM_QTY_LENGTH));
+	TRY(plenum_buf_puts(b, " material=\""));
+	TRY(plenum_xml_put_escaped_(b, d->sheet.material));
+	TRY(plenum_buf_printf(b, "\"/>\n  <array shape=\"%s\"",
+	                      plenum_region_shape_to_string(d->region.shape)));
+	if (d->region.shape == PLENUM_REGION_DISC) {
+		TRY(put_qty(b, "radius", d->region.radius, PLENUM_QTY_LENGTH));
+	} else {
+		TRY(put_qty(b, "width", d->region.width, PLENUM_QTY_LENGTH));
+		TRY(put_qty(b, "height", d->region.height, PLENUM_QTY_LENGTH));
+	}
+	TRY(put_qty(b, "min-spacing", d->min_spacing, PLENUM_QTY_LENGTH));
+	{
+		char list[1024];
+		TRY(plenum_drill_set_format(list, sizeof list, &d->drills));
+		TRY(plenum_buf_printf(b, " drills=\"%s\"", list));
+	}
+	if (d->max_drills > 0)
+		TRY(plenum_buf_printf(b, " max-drills=\"%d\"", d->max_drills));
+	TRY(plenum_buf_puts(b, "/>\n  <pendulum"));
+	TRY(put_qty(b, "length", d->pendulum.length, PLENUM_QTY_LENGTH));
+	TRY(put_qty(b, "mass", d->pendulum.mass, PLENUM_QTY_MASS));
+	TRY(put_qty(b, "rod-mass", d->pendulum.rod_mass, PLENUM_QTY_MASS));
+	TRY(put_qty(b, "cone-radius", d->pendulum.cone_radius, PLENUM_QTY_LENGTH));
+	TRY(put_qty(b, "cone-half-angle", d->pendulum.cone_half_angle, PLENUM_QTY_ANGLE));
+	TRY(plenum_buf_printf(b, "/>\n  <air supply=\"%s\"", plenum_supply_to_string(d->air.supply)));
+	if (d->air.supply == PLENUM_SUPPLY_FLOW) {
+		TRY(put_qty(b, "flow", d->air.flow, PLENUM_QTY_FLOW));
+	} else {
+		TRY(put_qty(b, "plenum-pressure", d->air.plenum_pressure, PLENUM_QTY_PRESSURE));
+	}
+	TRY(plenum_buf_printf(b, " discharge=\"%s\"",
+	                      plenum_format_number(t, sizeof t, d->air.discharge)));
+	TRY(put_qty(b, "ambient-pressure", d->air.ambient_pressure, PLENUM_QTY_PRESSURE));
+	TRY(put_qty(b, "density", d->air.density, PLENUM_QTY_DENSITY));
+	TRY(put_qty(b, "gravity", d->air.gravity, PLENUM_QTY_ACCEL));
+	TRY(plenum_buf_puts(b, "/>\n"));
+	const plenum_calibration *c = &d->calibration;
+	if (c->present) {
+		TRY(plenum_buf_printf(b, "  <calibration drill=\"#%d\"", c->drill));
+		TRY(put_qty(b, "pressure", c->pressure, PLENUM_QTY_PRESSURE));
+		TRY(put_qty(b, "deflection", c->deflection, PLENUM_QTY_LENGTH));
+		if (c->halving > 0)
+			TRY(plenum_buf_printf(b, " halving=\"%s\"",
+			                      plenum_format_number(t, sizeof t, c->halving)));
+		TRY(plenum_buf_puts(b, "/>\n"));
+	}
+	const plenum_provenance *p = &d->provenance;
+	if (p->present) {
+		TRY(plenum_buf_puts(b, "  <provenance algorithm=\""));
+		TRY(plenum_xml_put_escaped_(b, p->algorithm));
+		TRY(plenum_buf_puts(b, "\" version=\""));
+		TRY(plenum_xml_put_escaped_(b, p->version));
+		TRY(plenum_buf_printf(b, "\" seed=\"%llu\" evaluations=\"%ld\"",
+		                      (unsigned long long)p->seed, p->evaluations));
+		if (isfinite(p->j_in_sample))
+			TRY(plenum_buf_printf(b, " j-in-sample=\"%s\"",
+			                      plenum_format_number(t, sizeof t, p->j_in_sample)));
+		if (isfinite(p->j_held_out))
+			TRY(plenum_buf_printf(b, " j-held-out=\"%s\"",
+			                      plenum_format_number(t, sizeof t, p->j_held_out)));
+		TRY(plenum_buf_printf(b, " releases=\"%d\"", p->releases));
+		TRY(put_qty(b, "duration", p->duration, PLENUM_QTY_DURATION));
+		TRY(plenum_buf_puts(b, "/>\n"));
+	}
+	TRY(plenum_buf_puts(b, "  <holes>\n"));
+	for (size_t i = 0; i < d->nholes; i++) {
+		const plenum_hole *h = &d->holes[i];
+		TRY(plenum_buf_printf(b, "    <hole id=\"%d\"", h->id));
+		TRY(put_qty(b, "x", h->x, PLENUM_QTY_LENGTH));
+		TRY(put_qty(b, "y", h->y, PLENUM_QTY_LENGTH));
+		char name[PLENUM_DRILL_NAME_MAX];
+		if (plenum_drill_is_known(h->drill))
+			plenum_drill_name(name, sizeof name, h->drill);
+		else
+			snprintf(name, sizeof name, "#%d", h->drill);
+		TRY(plenum_buf_printf(b, " drill=\"%s\"/>\n", name));
+	}
+	TRY(plenum_buf_puts(b, "  </holes>\n</design>\n"));
+#undef TRY
+	return 0;
+}

@@ -1,0 +1,572 @@
+/* src/draw/render_out.c: the template's back ends.  cairo draws the pages; this
+ * file adds what cairo cannot write: the PDF Catalog's
+ * /ViewerPreferences << /PrintScaling /None >> as an incremental update
+ * (ISO 32000-1, 7.5.6), an SVG root sized in mm with the design in its
+ * <metadata>, and a PNG with a pHYs chunk through libpng. */
+#include <math.h>
+#include <png.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include "util/c_locale.h"
+#include "make/render_internal.h"
+#include "util/xml_internal.h"
+
+#define PT_PER_M (72.0 / 0.0254)
+
+void plenum_render_font_options(cairo_t *cr)
+{
+	cairo_font_options_t *fo = cairo_font_options_create();
+	cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
+	cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
+	cairo_set_font_options(cr, fo);
+	cairo_font_options_destroy(fo);
+}
+
+typedef struct {
+	plenum_buf *b;
+	int failed;
+} sink;
+
+static cairo_status_t sink_write(void *closure, const unsigned char *data, unsigned int len)
+{
+	sink *s = closure;
+	if (s->failed || plenum_buf_append(s->b, data, len) < 0) {
+		s->failed = 1;
+		return CAIRO_STATUS_WRITE_ERROR;
+	}
+	return CAIRO_STATUS_SUCCESS;
+}
+
+static int cairo_fail(const char *what, cairo_status_t st)
+{
+	if (st == CAIRO_STATUS_NO_MEMORY)
+		return plenum_error(PLENUM_ENOMEM, "out of memory drawing the %s", what);
+	return plenum_error(PLENUM_EIO, "cairo could not draw the %s: %s", what,
+	                    cairo_status_to_string(st));
+}
+
+/* Ends the drawing on *cr and writes the stream surface surf out into s:
+ * 0, or the error of cairo's drawing, of its writing or of the sink. */
+static int finish_stream(cairo_t **cr, cairo_surface_t *surf, const sink *s, const char *what)
+{
+	cairo_status_t st = cairo_status(*cr);
+	if (st)
+		return cairo_fail(what, st);
+	cairo_destroy(*cr);
+	*cr = NULL;
+	cairo_surface_finish(surf);
+	if ((st = cairo_surface_status(surf)) || s->failed)
+		return s->failed ? plenum_error(PLENUM_ENOMEM, "out of memory writing the %s", what)
+		                 : cairo_fail(what, st);
+	return 0;
+}
+
+/* ---- PDF ---- */
+
+/* The last occurrence of needle in [hay, hay + len). */
+static const char *find_last(const char *hay, size_t len, const char *needle)
+{
+	size_t n = strlen(needle);
+	if (n > len)
+		return NULL;
+	for (size_t i = len - n + 1; i-- > 0;)
+		if (!memcmp(hay + i, needle, n))
+			return hay + i;
+	return NULL;
+}
+
+static const char *find_in(const char *hay, const char *end, const char *needle)
+{
+	size_t n = strlen(needle);
+	for (const char *p = hay; p + n <= end; p++)
+		if (!memcmp(p, needle, n))
+			return p;
+	return NULL;
+}
+
+/* The integer after key (a name like "/Root") within [p, end), or -1. */
+static long dict_int(const char *p, const char *end, const char *key)
+{
+	const char *k = find_in(p, end, key);
+	if (!k)
+		return -1;
+	k += strlen(key);
+	while (k < end && (*k == ' ' || *k == '\n' || *k == '\r'))
+		k++;
+	if (k >= end || *k < '0' || *k > '9')
+		return -1;
+	long v = 0;
+	while (k < end && *k >= '0' && *k <= '9' && v < 100000000)
+		v = v * 10 + (*k++ - '0');
+	return v;
+}
+
+/* The dictionary of object num: [*start, *end) spans "<< ... >>". */
+static int find_object_dict(const char *pdf, size_t len, long num, const char **start,
+                            const char **end)
+{
+	char head[40];
+	snprintf(head, sizeof head, "\n%ld 0 obj", num);
+	const char *o = find_last(pdf, len, head);
+	if (!o)
+		return -1;
+	const char *stop = find_in(o, pdf + len, "endobj");
+	const char *s = find_in(o, stop ? stop : pdf + len, "<<");
+	if (!stop || !s)
+		return -1;
+	const char *e = stop;
+	while (e > s && (e[-1] == ' ' || e[-1] == '\n' || e[-1] == '\r'))
+		e--;
+	if (e - s < 4 || memcmp(e - 2, ">>", 2))
+		return -1;
+	*start = s;
+	*end = e;
+	return 0;
+}
+
+int plenum_render_pdf_finish(plenum_buf *out, const char *pdf, size_t len, const char *pdf_date)
+{
+	plenum_buf b = PLENUM_BUF_INIT;
+	int rc = PLENUM_OK;
+	const char *sx = find_last(pdf, len, "startxref");
+	const char *tr = sx ? find_last(pdf, (size_t)(sx - pdf), "trailer") : NULL;
+	if (!sx || !tr) {
+		rc = plenum_error(PLENUM_EIO, "cairo wrote a PDF without a trailer");
+		goto done;
+	}
+	long size = dict_int(tr, sx, "/Size"), root = dict_int(tr, sx, "/Root");
+	long info = dict_int(tr, sx, "/Info"), prev = dict_int(sx, pdf + len, "startxref");
+	const char *cs, *ce, *is = NULL, *ie = NULL;
+	if (size < 1 || root < 1 || prev < 1 || find_object_dict(pdf, len, root, &cs, &ce) < 0 ||
+	    (info > 0 && find_object_dict(pdf, len, info, &is, &ie) < 0)) {
+		rc = plenum_error(PLENUM_EIO, "cairo wrote a PDF whose Catalog cannot be found");
+		goto done;
+	}
+	if (find_in(cs, ce, "/ViewerPreferences")) {
+		rc = plenum_error(PLENUM_EIO, "cairo's PDF already has viewer preferences");
+		goto done;
+	}
+	/* The creation date: cairo 1.16 writes the date it is given without the
+	 * "D:" prefix the standard requires; one it made up itself would come
+	 * from the clock and make the output irreproducible. */
+	const char *cd = is ? find_in(is, ie, "/CreationDate (") : NULL;
+	const char *cd_end = NULL;
+	if (cd) {
+		cd += strlen("/CreationDate (");
+		cd_end = memchr(cd, ')', (size_t)(ie - cd));
+		if (!pdf_date || !cd_end) {
+			rc = plenum_error(PLENUM_EIO, "cairo wrote a creation date of its own; "
+			                  "give the design a date or set SOURCE_DATE_EPOCH");
+			goto done;
+		}
+	}
+
+	if (len == 0 || pdf[len - 1] != '\n') {
+		if ((rc = plenum_buf_puts(&b, "\n")) < 0)
+			goto done;
+	}
+	size_t off_root = len + b.len;
+	rc = plenum_buf_printf(&b, "%ld 0 obj\n", root);
+	if (rc >= 0)
+		rc = plenum_buf_append(&b, cs, (size_t)(ce - 2 - cs));
+	if (rc >= 0)
+		rc = plenum_buf_puts(&b, "   /ViewerPreferences << /PrintScaling /None >>\n>>\nendobj\n");
+	size_t off_info = 0;
+	if (rc >= 0 && cd) {
+		off_info = len + b.len;
+		rc = plenum_buf_printf(&b, "%ld 0 obj\n", info);
+		if (rc >= 0)
+			rc = plenum_buf_append(&b, is, (size_t)(cd - is));
+		if (rc >= 0)
+			rc = plenum_buf_puts(&b, pdf_date);
+		if (rc >= 0)
+			rc = plenum_buf_append(&b, cd_end, (size_t)(ie - cd_end));
+		if (rc >= 0)
+			rc = plenum_buf_puts(&b, "\nendobj\n");
+	}
+	size_t off_xref = len + b.len;
+	if (rc >= 0)
+		rc = plenum_buf_puts(&b, "xref\n");
+	/* subsections in ascending object number, entries of exactly 20 bytes */
+	long first = root, second = -1;
+	size_t off_first = off_root, off_second = 0;
+	if (cd) {
+		if (info < root) {
+			first = info;
+			off_first = off_info;
+			second = root;
+			off_second = off_root;
+		} else {
+			second = info;
+			off_second = off_info;
+		}
+	}
+	if (rc >= 0)
+		rc = plenum_buf_printf(&b, "%ld 1\n%010zu 00000 n \n", first, off_first);
+	if (rc >= 0 && second > 0)
+		rc = plenum_buf_printf(&b, "%ld 1\n%010zu 00000 n \n", second, off_second);
+	if (rc >= 0)
+		rc = plenum_buf_printf(&b, "trailer\n<< /Size %ld\n   /Root %ld 0 R\n", size, root);
+	if (rc >= 0 && info > 0)
+		rc = plenum_buf_printf(&b, "   /Info %ld 0 R\n", info);
+	if (rc >= 0)
+		rc = plenum_buf_printf(&b, "   /Prev %ld\n>>\nstartxref\n%zu\n%%%%EOF\n", prev, off_xref);
+	if (rc < 0)
+		goto done;
+	if ((rc = plenum_buf_append(out, pdf, len)) < 0 || (rc = plenum_buf_append(out, b.data, b.len)) < 0)
+		goto done;
+	rc = PLENUM_OK;
+done:
+	plenum_buf_free(&b);
+	return rc;
+}
+
+int plenum_render_pdf(plenum_buf *out, size_t npages, const double *sizes,
+                      const plenum_render_meta *meta, plenum_render_page_fn fn, void *payload)
+{
+	plenum_buf raw = PLENUM_BUF_INIT;
+	sink s = {&raw, 0};
+	size_t keep = out->len;
+	int rc = PLENUM_OK;
+	cairo_t *cr = NULL;
+	cairo_surface_t *surf = cairo_pdf_surface_create_for_stream(sink_write, &s,
+	                                                            sizes[0] * PT_PER_M,
+	                                                            sizes[1] * PT_PER_M);
+	cairo_status_t st = cairo_surface_status(surf);
+	if (st) {
+		rc = cairo_fail("PDF", st);
+		goto done;
+	}
+	if (meta->title)
+		cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_TITLE, meta->title);
+	if (meta->creator)
+		cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_CREATOR, meta->creator);
+	/* Without a date cairo would take the clock's; a string it cannot parse
+	 * makes it write none. */
+	cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_CREATE_DATE,
+	                               meta->iso_date ? meta->iso_date : "none");
+	cr = cairo_create(surf);
+	for (size_t p = 0; p < npages; p++) {
+		cairo_pdf_surface_set_size(surf, sizes[2 * p] * PT_PER_M, sizes[2 * p + 1] * PT_PER_M);
+		cairo_save(cr);
+		cairo_set_tolerance(cr, 0.005);
+		plenum_render_font_options(cr);
+		cairo_scale(cr, PT_PER_M, PT_PER_M);
+		fn(cr, p, payload);
+		cairo_restore(cr);
+		cairo_show_page(cr);
+	}
+	if ((rc = finish_stream(&cr, surf, &s, "PDF")) < 0)
+		goto done;
+	rc = plenum_render_pdf_finish(out, raw.data, raw.len, meta->pdf_date);
+done:
+	if (cr)
+		cairo_destroy(cr);
+	cairo_surface_destroy(surf);
+	plenum_buf_free(&raw);
+	if (rc < 0)
+		out->len = keep;
+	return rc;
+}
+
+/* ---- SVG ---- */
+
+/* A length in mm with at most four decimals, trailing zeros dropped. */
+static void mm_text(char *buf, size_t n, double m)
+{
+	locale_t old = plenum_c_locale_push();
+	snprintf(buf, n, "%.4f", m * 1000.0);
+	plenum_c_locale_pop(old);
+	char *dot = strchr(buf, '.');
+	if (dot) {
+		char *e = buf + strlen(buf) - 1;
+		while (e > dot && *e == '0')
+			*e-- = '\0';
+		if (e == dot)
+			*e = '\0';
+	}
+}
+
+/* Copies cairo's SVG body, renumbering its "surfaceN" ids from 1: cairo
+ * numbers surfaces across the whole process, which would make the bytes
+ * depend on what was drawn before. */
+static int copy_renumbered(plenum_buf *b, const char *p, const char *end)
+{
+	long from[64];
+	size_t nfrom = 0;
+	int rc = 0;
+	const char *key = "surface";
+	size_t kl = strlen(key);
+	while (p < end && rc >= 0) {
+		const char *hit = find_in(p, end, key);
+		if (!hit) {
+			rc = plenum_buf_append(b, p, (size_t)(end - p));
+			break;
+		}
+		const char *q = hit + kl;
+		int is_ref = hit > p && (hit[-1] == '"' || hit[-1] == '#') && q < end && *q >= '0' && *q <= '9';
+		if (!is_ref) {
+			rc = plenum_buf_append(b, p, (size_t)(q - p));
+			p = q;
+			continue;
+		}
+		long v = 0;
+		while (q < end && *q >= '0' && *q <= '9' && v < 100000000)
+			v = v * 10 + (*q++ - '0');
+		size_t k = 0;
+		while (k < nfrom && from[k] != v)
+			k++;
+		if (k == nfrom && nfrom < sizeof from / sizeof from[0])
+			from[nfrom++] = v;
+		rc = plenum_buf_append(b, p, (size_t)(hit + kl - p));
+		if (rc >= 0)
+			rc = plenum_buf_printf(b, "%zu", k + 1);
+		p = q;
+	}
+	return rc;
+}
+
+int plenum_render_svg(plenum_buf *out, double w, double h, const plenum_render_meta *meta,
+                      plenum_render_page_fn fn, void *payload)
+{
+	plenum_buf raw = PLENUM_BUF_INIT;
+	sink s = {&raw, 0};
+	size_t keep = out->len;
+	int rc = PLENUM_OK;
+	cairo_t *cr = NULL;
+	/* cairo_svg_surface_set_document_unit changes only the unit written
+	 * after width and height, so the surface is made w x h in mm and the
+	 * pages are drawn in mm. */
+	cairo_surface_t *surf = cairo_svg_surface_create_for_stream(sink_write, &s, w * 1000.0,
+	                                                            h * 1000.0);
+	cairo_status_t st = cairo_surface_status(surf);
+	if (st) {
+		rc = cairo_fail("SVG", st);
+		goto done;
+	}
+	cairo_svg_surface_restrict_to_version(surf, CAIRO_SVG_VERSION_1_1);
+	cairo_svg_surface_set_document_unit(surf, CAIRO_SVG_UNIT_MM);
+	cr = cairo_create(surf);
+	cairo_set_tolerance(cr, 0.001);
+	plenum_render_font_options(cr);
+	cairo_scale(cr, 1000.0, 1000.0);
+	fn(cr, 0, payload);
+	if ((rc = finish_stream(&cr, surf, &s, "SVG")) < 0)
+		goto done;
+	const char *end = raw.data + raw.len;
+	const char *root = find_in(raw.data, end, "<svg");
+	const char *root_end = root ? memchr(root, '>', (size_t)(end - root)) : NULL;
+	if (!root_end) {
+		rc = plenum_error(PLENUM_EIO, "cairo wrote an SVG without a root element");
+		goto done;
+	}
+	char wt[48], ht[48];
+	mm_text(wt, sizeof wt, w);
+	mm_text(ht, sizeof ht, h);
+	rc = plenum_buf_append(out, raw.data, (size_t)(root - raw.data));
+	if (rc >= 0)
+		rc = plenum_buf_printf(out,
+		                       "<svg xmlns=\"http://www.w3.org/2000/svg\" "
+		                       "xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
+		                       "width=\"%smm\" height=\"%smm\" viewBox=\"0 0 %s %s\" version=\"1.1\">\n",
+		                       wt, ht, wt, ht);
+	if (rc >= 0 && meta->title) {
+		rc = plenum_buf_puts(out, "<title>");
+		if (rc >= 0)
+			rc = plenum_xml_put_escaped_(out, meta->title);
+		if (rc >= 0)
+			rc = plenum_buf_puts(out, "</title>\n");
+	}
+	if (rc >= 0 && meta->design_xml) {
+		/* the design's root element and what follows, without the XML
+		 * declaration or comments before it */
+		const char *x = meta->design_xml, *xe = x + meta->design_xml_len;
+		while (x < xe) {
+			const char *lt = memchr(x, '<', (size_t)(xe - x));
+			if (!lt || lt + 1 >= xe)
+				break;
+			if (lt[1] != '?' && lt[1] != '!') {
+				x = lt;
+				break;
+			}
+			const char *gt = memchr(lt, '>', (size_t)(xe - lt));
+			x = gt ? gt + 1 : xe;
+		}
+		while (xe > x && (xe[-1] == '\n' || xe[-1] == ' ' || xe[-1] == '\r' || xe[-1] == '\t'))
+			xe--;
+		rc = plenum_buf_puts(out, "<metadata>\n");
+		if (rc >= 0)
+			rc = plenum_buf_append(out, x, (size_t)(xe - x));
+		if (rc >= 0)
+			rc = plenum_buf_puts(out, "\n</metadata>\n");
+	}
+	if (rc >= 0) {
+		const char *body = root_end + 1;
+		if (body < end && *body == '\n')
+			body++;
+		rc = copy_renumbered(out, body, end);
+	}
+	if (rc >= 0)
+		rc = PLENUM_OK;
+done:
+	if (cr)
+		cairo_destroy(cr);
+	cairo_surface_destroy(surf);
+	plenum_buf_free(&raw);
+	if (rc < 0)
+		out->len = keep;
+	return rc;
+}
+
+/* ---- PNG ---- */
+
+#define PNG_SIDE_MAX 1000000L    /* pixels; libpng's default limit */
+#define PNG_PIXELS_MAX 2000000000.0
+#define STRIP_ROWS 256
+
+typedef struct {
+	plenum_buf *b;
+	int failed;
+	char message[200];
+	jmp_buf jump;
+} png_sink;
+
+static void png_sink_write(png_structp png, png_bytep data, png_size_t len)
+{
+	png_sink *s = png_get_io_ptr(png);
+	if (plenum_buf_append(s->b, data, len) < 0) {
+		s->failed = 1;
+		png_error(png, "out of memory");
+	}
+}
+
+static void png_sink_flush(png_structp png)
+{
+	(void)png;
+}
+
+static void png_sink_error(png_structp png, png_const_charp msg)
+{
+	png_sink *s = png_get_error_ptr(png);
+	snprintf(s->message, sizeof s->message, "%s", msg);
+	longjmp(s->jump, 1);
+}
+
+static void png_sink_warning(png_structp png, png_const_charp msg)
+{
+	(void)png;
+	(void)msg;
+}
+
+static int is_ascii(const char *s)
+{
+	for (; *s; s++)
+		if ((unsigned char)*s >= 0x80)
+			return 0;
+	return 1;
+}
+
+int plenum_render_png(plenum_buf *out, double w, double h, double dpi,
+                      const plenum_render_meta *meta, plenum_render_page_fn fn, void *payload)
+{
+	double scale = dpi / 0.0254; /* pixels per metre */
+	double fw = floor(w * scale + 0.5), fh = floor(h * scale + 0.5);
+	if (fw < 1 || fh < 1 || fw > PNG_SIDE_MAX || fh > PNG_SIDE_MAX || fw * fh > PNG_PIXELS_MAX)
+		return plenum_error(PLENUM_EINPUT,
+		                    "the PNG would be %.0f x %.0f pixels at %g dpi; use a lower --dpi",
+		                    fw, fh, dpi);
+	int width = (int)fw, height = (int)fh;
+	size_t keep = out->len;
+	volatile int rc = PLENUM_OK;
+	png_sink s;
+	memset(&s, 0, sizeof s);
+	s.b = out;
+	png_structp png = NULL;
+	png_infop info = NULL;
+	unsigned char *volatile row = NULL;
+	cairo_surface_t *volatile img = NULL;
+
+	png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &s, png_sink_error, png_sink_warning);
+	if (png)
+		info = png_create_info_struct(png);
+	row = malloc((size_t)width * 3);
+	img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, STRIP_ROWS);
+	if (!png || !info || !row || cairo_surface_status(img)) {
+		rc = plenum_error(PLENUM_ENOMEM, "out of memory for a %d x %d PNG", width, height);
+		goto done;
+	}
+	if (setjmp(s.jump)) {
+		rc = s.failed ? plenum_error(PLENUM_ENOMEM, "out of memory writing the PNG")
+		              : plenum_error(PLENUM_EIO, "libpng: %s", s.message);
+		goto done;
+	}
+	png_set_write_fn(png, &s, png_sink_write, png_sink_flush);
+	png_set_IHDR(png, info, (png_uint_32)width, (png_uint_32)height, 8, PNG_COLOR_TYPE_RGB,
+	             PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+	png_uint_32 ppm = (png_uint_32)floor(scale + 0.5);
+	png_set_pHYs(png, info, ppm, ppm, PNG_RESOLUTION_METER);
+	png_text text[2];
+	int ntext = 0;
+	memset(text, 0, sizeof text);
+	if (meta->title && is_ascii(meta->title)) {
+		text[ntext].compression = PNG_TEXT_COMPRESSION_NONE;
+		text[ntext].key = (png_charp) "Title";
+		text[ntext].text = (png_charp)meta->title;
+		ntext++;
+	}
+	if (meta->creator && is_ascii(meta->creator)) {
+		text[ntext].compression = PNG_TEXT_COMPRESSION_NONE;
+		text[ntext].key = (png_charp) "Software";
+		text[ntext].text = (png_charp)meta->creator;
+		ntext++;
+	}
+	if (ntext)
+		png_set_text(png, info, text, ntext);
+	png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+	png_write_info(png, info);
+
+	int stride = cairo_image_surface_get_stride(img);
+	for (int y0 = 0; y0 < height; y0 += STRIP_ROWS) {
+		cairo_t *cr = cairo_create(img);
+		cairo_set_source_rgb(cr, 1, 1, 1);
+		cairo_paint(cr);
+		cairo_set_tolerance(cr, 0.05);
+		plenum_render_font_options(cr);
+		cairo_translate(cr, 0, -(double)y0);
+		cairo_scale(cr, scale, scale);
+		fn(cr, 0, payload);
+		cairo_status_t st = cairo_status(cr);
+		cairo_destroy(cr);
+		if (st) {
+			rc = cairo_fail("PNG", st);
+			goto done;
+		}
+		cairo_surface_flush(img);
+		const unsigned char *data = cairo_image_surface_get_data(img);
+		int rows = height - y0 < STRIP_ROWS ? height - y0 : STRIP_ROWS;
+		for (int r = 0; r < rows; r++) {
+			const uint32_t *px = (const uint32_t *)(const void *)(data + (size_t)r * (size_t)stride);
+			for (int x = 0; x < width; x++) {
+				row[3 * x] = (unsigned char)(px[x] >> 16);
+				row[3 * x + 1] = (unsigned char)(px[x] >> 8);
+				row[3 * x + 2] = (unsigned char)px[x];
+			}
+			png_write_row(png, row);
+		}
+	}
+	png_write_end(png, info);
+	rc = PLENUM_OK;
+done:
+	png_destroy_write_struct(&png, &info);
+	free(row);
+	if (img)
+		cairo_surface_destroy(img);
+	if (rc < 0)
+		out->len = keep;
+	return rc;
+}

@@ -1,0 +1,1537 @@
+/* src/make/gcode.c: CNC drilling programs (LinuxCNC RS274/NGC, GRBL 1.1, generic)
+ * from a design.  Cycles follow the LinuxCNC G-code reference (G81, G83,
+ * G98); GRBL 1.1 has neither canned cycles nor M6, so its holes are plain
+ * G0/G1 moves.  Feeds and speeds: n = v / (pi d), feed = n z f_z. */
+#include <math.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include "plenum/gcode.h"
+#include "plenum/drill.h"
+#include "plenum/units.h"
+#include "util/c_locale.h"
+
+/* A drill's name for a comment or a message: #40 or 2.5mm. */
+#define DRILL_NAME(code) plenum_drill_name((char[PLENUM_DRILL_NAME_MAX]){0}, PLENUM_DRILL_NAME_MAX, (code))
+
+/* ---- enums ---- */
+
+static const char *const dialect_names[] = {"linuxcnc", "grbl", "generic"};
+static const char *const units_names[] = {"mm", "in"};
+static const char *const origin_names[] = {"center", "corner", "point"};
+static const char *const material_names[] = {"auto", "polycarbonate", "acrylic"};
+static const char *const tool_length_names[] = {"touch-off", "same"};
+static const char *const park_names[] = {"g53", "g30", "work"};
+static const char *const coolant_names[] = {"auto", "none", "mist", "flood"};
+
+/* The index of s in names[0..n), or -1. */
+static int name_index(const char *const *names, int n, const char *s)
+{
+	for (int i = 0; i < n; i++)
+		if (s && !strcasecmp(s, names[i]))
+			return i;
+	return -1;
+}
+
+const char *plenum_gcode_tool_length_to_string(plenum_gcode_tool_length t)
+{
+	return (unsigned)t < 2 ? tool_length_names[t] : "unknown";
+}
+
+int plenum_gcode_tool_length_from_string(plenum_gcode_tool_length *out, const char *s)
+{
+	int i = name_index(tool_length_names, 2, s);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown tool length handling '%s'; use touch-off or same",
+		                    s ? s : "");
+	*out = (plenum_gcode_tool_length)i;
+	return 0;
+}
+
+const char *plenum_gcode_park_to_string(plenum_gcode_park p)
+{
+	return (unsigned)p < 3 ? park_names[p] : "unknown";
+}
+
+int plenum_gcode_park_from_string(plenum_gcode_park *out, const char *s)
+{
+	int i = name_index(park_names, 3, s);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown park '%s'; use g53, g30 or work", s ? s : "");
+	*out = (plenum_gcode_park)i;
+	return 0;
+}
+
+const char *plenum_gcode_coolant_to_string(plenum_gcode_coolant c)
+{
+	return (unsigned)c < 4 ? coolant_names[c] : "unknown";
+}
+
+int plenum_gcode_coolant_from_string(plenum_gcode_coolant *out, const char *s)
+{
+	int i = name_index(coolant_names, 4, s);
+	if (i < 0 && s && !strcasecmp(s, "m7"))
+		i = PLENUM_GCODE_COOLANT_MIST;
+	if (i < 0 && s && !strcasecmp(s, "m8"))
+		i = PLENUM_GCODE_COOLANT_FLOOD;
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown coolant '%s'; use none, mist (M7) or flood (M8)",
+		                    s ? s : "");
+	*out = (plenum_gcode_coolant)i;
+	return 0;
+}
+
+const char *plenum_gcode_dialect_to_string(plenum_gcode_dialect d)
+{
+	return (unsigned)d < 3 ? dialect_names[d] : "unknown";
+}
+
+int plenum_gcode_dialect_from_string(plenum_gcode_dialect *out, const char *s)
+{
+	for (int i = 0; i < 3; i++)
+		if (s && !strcasecmp(s, dialect_names[i])) {
+			*out = (plenum_gcode_dialect)i;
+			return 0;
+		}
+	return plenum_error(PLENUM_EINPUT, "unknown G-code dialect '%s'; use linuxcnc, grbl or generic",
+	                    s ? s : "");
+}
+
+const char *plenum_gcode_units_to_string(plenum_gcode_units u)
+{
+	return (unsigned)u < 2 ? units_names[u] : "unknown";
+}
+
+int plenum_gcode_units_from_string(plenum_gcode_units *out, const char *s)
+{
+	if (s && !strcasecmp(s, "mm")) {
+		*out = PLENUM_GCODE_MM;
+		return 0;
+	}
+	if (s && (!strcasecmp(s, "in") || !strcasecmp(s, "inch"))) {
+		*out = PLENUM_GCODE_INCH;
+		return 0;
+	}
+	return plenum_error(PLENUM_EINPUT, "unknown program units '%s'; use mm or in", s ? s : "");
+}
+
+const char *plenum_gcode_origin_to_string(plenum_gcode_origin o)
+{
+	return (unsigned)o < 3 ? origin_names[o] : "unknown";
+}
+
+int plenum_gcode_origin_from_string(plenum_gcode_origin *out, const char *s)
+{
+	if (s && (!strcasecmp(s, "center") || !strcasecmp(s, "centre"))) {
+		*out = PLENUM_GCODE_ORIGIN_CENTER;
+		return 0;
+	}
+	if (s && !strcasecmp(s, "corner")) {
+		*out = PLENUM_GCODE_ORIGIN_CORNER;
+		return 0;
+	}
+	return plenum_error(PLENUM_EINPUT, "unknown origin '%s'; use center, corner or X,Y", s ? s : "");
+}
+
+const char *plenum_gcode_material_to_string(plenum_gcode_material m)
+{
+	return (unsigned)m < 3 ? material_names[m] : "unknown";
+}
+
+int plenum_gcode_material_from_string(plenum_gcode_material *out, const char *s)
+{
+	for (int i = 0; i < 3; i++)
+		if (s && !strcasecmp(s, material_names[i])) {
+			*out = (plenum_gcode_material)i;
+			return 0;
+		}
+	if (s && !strcasecmp(s, "pmma")) {
+		*out = PLENUM_GCODE_MATERIAL_ACRYLIC;
+		return 0;
+	}
+	return plenum_error(PLENUM_EINPUT, "unknown material '%s'; use polycarbonate or acrylic",
+	                    s ? s : "");
+}
+
+/* Polycarbonate: Highline Plastics, "Drilling Holes in Polycarbonate Sheet":
+ * a 1/8 in drill at 1750 rev/min and 0.001 in/rev, that is 17.45 m/min at the
+ * rim and 0.0005 in per edge of a two-flute drill.  Acrylic: Evonik (Roehm),
+ * "Machining PLEXIGLAS, Guidelines for Workshop Practice", 311-1, twist
+ * drills: 20 m/min and 0.1 mm/rev, the low ends of its ranges. */
+int plenum_gcode_cutting_data(plenum_cutting_data *out, plenum_gcode_material m)
+{
+	switch (m) {
+	case PLENUM_GCODE_MATERIAL_POLYCARBONATE:
+		out->surface_speed = M_PI * 0.125 * PLENUM_INCH * 1750.0 / 60.0;
+		out->chip_load = 0.0005 * PLENUM_INCH;
+		out->flutes = 2;
+		return 0;
+	case PLENUM_GCODE_MATERIAL_ACRYLIC:
+		out->surface_speed = 20.0 / 60.0;
+		out->chip_load = 0.05e-3;
+		out->flutes = 2;
+		return 0;
+	default:
+		return plenum_error(PLENUM_EINPUT, "material '%s' has no cutting data",
+		                    plenum_gcode_material_to_string(m));
+	}
+}
+
+int plenum_gcode_parse_feed(double *out, const char *text)
+{
+	const char *slash = text ? strrchr(text, '/') : NULL;
+	if (!slash)
+		return plenum_error(PLENUM_EINPUT,
+		                    "'%s' is not a feed rate: expected a length per minute or second, "
+		                    "such as 120mm/min, 4.5in/min or 2mm/s", text ? text : "");
+	double per;
+	const char *t = slash + 1;
+	if (!strcmp(t, "min"))
+		per = 60.0;
+	else if (!strcmp(t, "s"))
+		per = 1.0;
+	else
+		return plenum_error(PLENUM_EINPUT, "'%s': a feed rate is per min or per s", text);
+	char len[96];
+	size_t n = (size_t)(slash - text);
+	if (n >= sizeof len)
+		return plenum_error(PLENUM_EINPUT, "feed rate '%.40s...' is too long", text);
+	memcpy(len, text, n);
+	len[n] = '\0';
+	double v;
+	if (plenum_parse_quantity(&v, len, PLENUM_QTY_LENGTH) < 0) {
+		plenum_error_prefix("feed rate '%s'", text);
+		return PLENUM_EINPUT;
+	}
+	*out = v / per;
+	return 0;
+}
+
+/* ---- ordering ---- */
+
+static double dist(const double *a, const double *b)
+{
+	return hypot(a[0] - b[0], a[1] - b[1]);
+}
+
+double plenum_gcode_path_length(const double *xy, const size_t *order, size_t n,
+                                double start_x, double start_y)
+{
+	double at[2] = {start_x, start_y}, len = 0;
+	for (size_t i = 0; i < n; i++) {
+		const double *p = xy + 2 * (order ? order[i] : i);
+		len += dist(at, p);
+		at[0] = p[0];
+		at[1] = p[1];
+	}
+	return len;
+}
+
+/* Nearest neighbour on a uniform grid of buckets, so that large designs
+ * take O(n sqrt n) rather than O(n^2).  Ties go to the lower index. */
+static int nearest_neighbour(size_t *order, const double *xy, size_t n, double sx, double sy)
+{
+	int rc = 0;
+	size_t *start = NULL, *items = NULL, *live = NULL, *slot = NULL;
+	double minx = xy[0], maxx = xy[0], miny = xy[1], maxy = xy[1];
+	for (size_t i = 1; i < n; i++) {
+		minx = fmin(minx, xy[2 * i]);
+		maxx = fmax(maxx, xy[2 * i]);
+		miny = fmin(miny, xy[2 * i + 1]);
+		maxy = fmax(maxy, xy[2 * i + 1]);
+	}
+	size_t g = (size_t)ceil(sqrt((double)n / 2.0));
+	if (g < 1)
+		g = 1;
+	if (g > 2048)
+		g = 2048;
+	double span = fmax(maxx - minx, maxy - miny);
+	double h = span > 0 ? span / (double)g : 1.0;
+	size_t ncell = g * g;
+	start = calloc(ncell + 1, sizeof *start);
+	live = calloc(ncell, sizeof *live);
+	items = malloc(n * sizeof *items);
+	slot = malloc(n * sizeof *slot);
+	if (!start || !live || !items || !slot) {
+		rc = plenum_error(PLENUM_ENOMEM, "out of memory ordering %zu holes", n);
+		goto done;
+	}
+#define CELL_X(x) ((size_t)fmin((double)(g - 1), fmax(0.0, floor(((x) - minx) / h))))
+#define CELL_Y(y) ((size_t)fmin((double)(g - 1), fmax(0.0, floor(((y) - miny) / h))))
+	for (size_t i = 0; i < n; i++)
+		start[CELL_Y(xy[2 * i + 1]) * g + CELL_X(xy[2 * i]) + 1]++;
+	for (size_t c = 0; c < ncell; c++)
+		start[c + 1] += start[c];
+	for (size_t i = 0; i < n; i++) {
+		size_t c = CELL_Y(xy[2 * i + 1]) * g + CELL_X(xy[2 * i]);
+		slot[i] = start[c] + live[c];
+		items[slot[i]] = i;
+		live[c]++;
+	}
+	double at[2] = {sx, sy};
+	for (size_t k = 0; k < n; k++) {
+		size_t cx = CELL_X(at[0]), cy = CELL_Y(at[1]);
+		size_t best = SIZE_MAX;
+		double bestd = INFINITY;
+		for (size_t r = 0; r <= g; r++) {
+			/* the cells at Chebyshev distance r from (cx, cy) */
+			size_t x0 = cx >= r ? cx - r : 0, x1 = cx + r < g ? cx + r : g - 1;
+			size_t y0 = cy >= r ? cy - r : 0, y1 = cy + r < g ? cy + r : g - 1;
+			for (size_t y = y0; y <= y1; y++)
+				for (size_t x = x0; x <= x1; x++) {
+					size_t ddx = x > cx ? x - cx : cx - x, ddy = y > cy ? y - cy : cy - y;
+					if ((ddx > ddy ? ddx : ddy) != r)
+						continue;
+					size_t c = y * g + x;
+					for (size_t s = start[c]; s < start[c] + live[c]; s++) {
+						size_t i = items[s];
+						double d = dist(at, xy + 2 * i);
+						if (d < bestd || (d == bestd && i < best)) {
+							bestd = d;
+							best = i;
+						}
+					}
+				}
+			/* Every point in ring r + 1 is at least r h away (projection
+			 * onto the grid's box only shortens distances). */
+			if (best != SIZE_MAX && bestd < (double)r * h)
+				break;
+		}
+		order[k] = best;
+		at[0] = xy[2 * best];
+		at[1] = xy[2 * best + 1];
+		/* swap-remove best from its cell */
+		size_t c = CELL_Y(at[1]) * g + CELL_X(at[0]);
+		size_t last = start[c] + live[c] - 1, moved = items[last];
+		items[slot[best]] = moved;
+		slot[moved] = slot[best];
+		live[c]--;
+	}
+#undef CELL_X
+#undef CELL_Y
+done:
+	free(start);
+	free(items);
+	free(live);
+	free(slot);
+	return rc;
+}
+
+/* 2-opt on an open path whose start is fixed and whose end is free:
+ * reversing order[i..j] replaces edges (a,b) and (c,d) by (a,c) and (b,d),
+ * where a precedes i (the start point for i = 0) and d follows j (none at
+ * the end).  Only strict improvements are taken, so the path never gets
+ * longer.  The work is bounded (a window and a budget of evaluations,
+ * counted, not timed) so that huge designs still finish. */
+static void two_opt(size_t *order, const double *xy, size_t n, double sx, double sy)
+{
+	const double s[2] = {sx, sy};
+	size_t window = n <= 3000 ? n : 3000000 / n + 8;
+	long long budget = 200000000LL;
+	int improved = 1;
+	while (improved && budget > 0) {
+		improved = 0;
+		for (size_t i = 0; i + 1 < n && budget > 0; i++) {
+			const double *a = i ? xy + 2 * order[i - 1] : s;
+			size_t jmax = i + window < n ? i + window : n - 1;
+			for (size_t j = i + 1; j <= jmax; j++) {
+				budget--;
+				const double *b = xy + 2 * order[i], *c = xy + 2 * order[j];
+				double delta = dist(a, c) - dist(a, b);
+				if (j + 1 < n) {
+					const double *d = xy + 2 * order[j + 1];
+					delta += dist(b, d) - dist(c, d);
+				}
+				if (delta < -1e-12) {
+					for (size_t p = i, q = j; p < q; p++, q--) {
+						size_t t = order[p];
+						order[p] = order[q];
+						order[q] = t;
+					}
+					improved = 1;
+				}
+			}
+		}
+	}
+}
+
+int plenum_gcode_order_points(size_t *order, const double *xy, size_t n,
+                              double start_x, double start_y,
+                              double *nn_length, double *length)
+{
+	if (n == 0) {
+		if (nn_length)
+			*nn_length = 0;
+		if (length)
+			*length = 0;
+		return 0;
+	}
+	int rc = nearest_neighbour(order, xy, n, start_x, start_y);
+	if (rc < 0)
+		return rc;
+	if (nn_length)
+		*nn_length = plenum_gcode_path_length(xy, order, n, start_x, start_y);
+	two_opt(order, xy, n, start_x, start_y);
+	if (length)
+		*length = plenum_gcode_path_length(xy, order, n, start_x, start_y);
+	return 0;
+}
+
+/* ---- planning ---- */
+
+void plenum_gcode_plan_free(plenum_gcode_plan *p)
+{
+	if (!p)
+		return;
+	free(p->tools);
+	free(p->order);
+	plenum_gcode_plan empty = PLENUM_GCODE_PLAN_INIT;
+	*p = empty;
+}
+
+static const char *mm(char *buf, size_t n, double v)
+{
+	locale_t old = plenum_c_locale_push();
+	snprintf(buf, n, "%.3fmm", v * 1e3);
+	plenum_c_locale_pop(old);
+	return buf;
+}
+
+static int check_height(double v, const char *what)
+{
+	char b[48];
+	if (!isfinite(v) || v <= 0)
+		return plenum_error(PLENUM_EINPUT,
+		                    "the %s height %s is at or below the stock top (Z0); it must be above it",
+		                    what, mm(b, sizeof b, v));
+	if (v > PLENUM_GCODE_HEIGHT_MAX)
+		return plenum_error(PLENUM_EINPUT, "the %s height %s is absurd (more than 300mm)",
+		                    what, mm(b, sizeof b, v));
+	return 0;
+}
+
+static int check_options(const plenum_gcode_options *o)
+{
+	int rc;
+	char b1[48], b2[48];
+	if ((unsigned)o->dialect > PLENUM_GCODE_GENERIC || (unsigned)o->units > PLENUM_GCODE_INCH ||
+	    (unsigned)o->origin > PLENUM_GCODE_ORIGIN_POINT ||
+	    (unsigned)o->material > PLENUM_GCODE_MATERIAL_ACRYLIC)
+		return plenum_error(PLENUM_EINPUT, "G-code options hold an unknown dialect, unit, origin or material");
+	if ((rc = check_height(o->safe_z, "safe")) < 0 ||
+	    (rc = check_height(o->retract_z, "retract")) < 0 ||
+	    (rc = check_height(o->change_z, "tool change")) < 0)
+		return rc;
+	if (o->retract_z > o->safe_z)
+		return plenum_error(PLENUM_EINPUT,
+		                    "the retract height %s is above the safe height %s; feeding starts at the "
+		                    "retract height, so it must be at or below the safe height",
+		                    mm(b1, sizeof b1, o->retract_z), mm(b2, sizeof b2, o->safe_z));
+	if (o->change_z < o->safe_z)
+		return plenum_error(PLENUM_EINPUT, "the tool change height %s is below the safe height %s",
+		                    mm(b1, sizeof b1, o->change_z), mm(b2, sizeof b2, o->safe_z));
+	if (!isfinite(o->thickness) || o->thickness < 0 || o->thickness > PLENUM_GCODE_THICKNESS_MAX)
+		return plenum_error(PLENUM_EINPUT, "stock thickness %s is not between 0 and 100mm",
+		                    mm(b1, sizeof b1, o->thickness));
+	if (!isfinite(o->depth) || o->depth < 0)
+		return plenum_error(PLENUM_EINPUT, "depth %s must be positive (below the top surface)",
+		                    mm(b1, sizeof b1, o->depth));
+	if (!isfinite(o->breakthrough) || o->breakthrough < 0 || o->breakthrough > 0.01)
+		return plenum_error(PLENUM_EINPUT, "breakthrough %s is not between 0 and 10mm",
+		                    mm(b1, sizeof b1, o->breakthrough));
+	if (!isfinite(o->point_factor) || o->point_factor < 0 || o->point_factor > 2)
+		return plenum_error(PLENUM_EINPUT, "drill point factor %g is not between 0 and 2",
+		                    o->point_factor);
+	if (!isfinite(o->peck) || (o->peck < 0 && o->peck != PLENUM_GCODE_AUTO) ||
+	    (o->peck > 0 && o->peck < PLENUM_GCODE_PECK_MIN))
+		return plenum_error(PLENUM_EINPUT, "peck %s is below the smallest, 0.1mm",
+		                    mm(b1, sizeof b1, o->peck));
+	if (!isfinite(o->rpm) || o->rpm < 0 ||
+	    (o->rpm > 0 && (o->rpm < PLENUM_GCODE_RPM_MIN || o->rpm > PLENUM_GCODE_RPM_MAX)))
+		return plenum_error(PLENUM_EINPUT, "spindle speed %g rev/min is outside the sane range %g-%g",
+		                    o->rpm, PLENUM_GCODE_RPM_MIN, PLENUM_GCODE_RPM_MAX);
+	if (!isfinite(o->feed) || o->feed < 0 ||
+	    (o->feed > 0 && (o->feed < PLENUM_GCODE_FEED_MIN || o->feed > PLENUM_GCODE_FEED_MAX)))
+		return plenum_error(PLENUM_EINPUT, "feed %.4g mm/min is outside the sane range 1-5000 mm/min",
+		                    o->feed * 60e3);
+	if (!isfinite(o->spinup) || o->spinup < 0 || o->spinup > 60)
+		return plenum_error(PLENUM_EINPUT, "spin-up dwell %g s is not between 0 and 60 s", o->spinup);
+	if ((unsigned)o->tool_length > PLENUM_GCODE_SAME_STICKOUT ||
+	    (unsigned)o->park > PLENUM_GCODE_PARK_WORK ||
+	    (unsigned)o->coolant > PLENUM_GCODE_COOLANT_FLOOD)
+		return plenum_error(PLENUM_EINPUT, "G-code options hold an unknown tool length, park or coolant");
+	if (!isfinite(o->park_z) || fabs(o->park_z) > PLENUM_GCODE_PARK_MAX ||
+	    (o->park_xy && (!isfinite(o->park_x) || !isfinite(o->park_y) ||
+	                    fabs(o->park_x) > PLENUM_GCODE_PARK_MAX ||
+	                    fabs(o->park_y) > PLENUM_GCODE_PARK_MAX)))
+		return plenum_error(PLENUM_EINPUT, "the park position is absurd (more than 5m from machine zero)");
+	if (!isfinite(o->exit_feed) || o->exit_feed <= 0 || o->exit_feed > 1)
+		return plenum_error(PLENUM_EINPUT, "the breakthrough feed %g is not a fraction of the feed in (0, 1]",
+		                    o->exit_feed);
+	if (!isfinite(o->exit_lead) || o->exit_lead < 0 || o->exit_lead > 0.01)
+		return plenum_error(PLENUM_EINPUT, "the breakthrough lead %s is not between 0 and 10mm",
+		                    mm(b1, sizeof b1, o->exit_lead));
+	if (!isfinite(o->spot) || o->spot < 0 || o->spot > 0.005)
+		return plenum_error(PLENUM_EINPUT, "spot depth %s is not between 0 and 5mm",
+		                    mm(b1, sizeof b1, o->spot));
+	if (!isfinite(o->rapid_rate) || o->rapid_rate < PLENUM_GCODE_FEED_MIN || o->rapid_rate > 100.0 / 60.0)
+		return plenum_error(PLENUM_EINPUT, "rapid rate %.4g mm/min is outside 1-100000 mm/min",
+		                    o->rapid_rate * 60e3);
+	if (o->origin == PLENUM_GCODE_ORIGIN_POINT &&
+	    (!isfinite(o->origin_x) || !isfinite(o->origin_y) ||
+	     fabs(o->origin_x) > 10 || fabs(o->origin_y) > 10))
+		return plenum_error(PLENUM_EINPUT, "the origin point is absurd");
+	return 0;
+}
+
+static int resolve_material(plenum_gcode_material *out, const plenum_design *d,
+                            const plenum_gcode_options *o)
+{
+	if (o->material != PLENUM_GCODE_MATERIAL_AUTO) {
+		*out = o->material;
+		return 0;
+	}
+	plenum_gcode_material m;
+	if (plenum_gcode_material_from_string(&m, d->sheet.material) == 0 &&
+	    m != PLENUM_GCODE_MATERIAL_AUTO) {
+		*out = m;
+		return 0;
+	}
+	plenum_error_clear();
+	if (o->rpm > 0 && o->feed > 0) {
+		*out = PLENUM_GCODE_MATERIAL_AUTO;
+		return 0;
+	}
+	return plenum_error(PLENUM_EINPUT,
+	                    "the sheet material '%s' has no default feeds and speeds; name a material "
+	                    "(polycarbonate or acrylic) or give both the spindle speed and the feed",
+	                    d->sheet.material);
+}
+
+static int check_design(const plenum_design *d)
+{
+	char b1[48], b2[48], b3[48], b4[48];
+	if (d->nholes == 0)
+		return plenum_error(PLENUM_EINPUT, "design '%s' has no holes to drill", d->name);
+	for (size_t i = 0; i < d->nholes; i++) {
+		const plenum_hole *h = &d->holes[i];
+		double r = plenum_hole_diameter(h) / 2;
+		if (!isfinite(h->x) || !isfinite(h->y) || r <= 0)
+			continue; /* validation names these */
+		if (fabs(h->x) + r > d->sheet.width / 2 || fabs(h->y) + r > d->sheet.height / 2)
+			return plenum_error(PLENUM_EINPUT,
+			                    "hole %d at (%s, %s) with drill %s lies outside the %s x %s sheet",
+			                    h->id, mm(b1, sizeof b1, h->x), mm(b2, sizeof b2, h->y),
+			                    DRILL_NAME(h->drill),
+			                    mm(b3, sizeof b3, d->sheet.width), mm(b4, sizeof b4, d->sheet.height));
+	}
+	plenum_violations v = PLENUM_VIOLATIONS_INIT;
+	int rc = plenum_design_validate(d, &v);
+	if (rc < 0)
+		goto done;
+	if (v.count) {
+		if (v.count == 1)
+			rc = plenum_error(PLENUM_EINVALID, "design '%s' is invalid: %s", d->name,
+			                  v.items[0].message);
+		else
+			rc = plenum_error(PLENUM_EINVALID,
+			                  "design '%s' is invalid: %s (and %zu more problems; "
+			                  "`plenum check` lists them)",
+			                  d->name, v.items[0].message, v.count - 1);
+	}
+done:
+	plenum_violations_free(&v);
+	return rc;
+}
+
+typedef struct {
+	int drill;
+	double diameter;
+} drill_key;
+
+static int cmp_drill(const void *a, const void *b)
+{
+	const drill_key *x = a, *y = b;
+	if (x->diameter != y->diameter)
+		return x->diameter < y->diameter ? -1 : 1;
+	return (x->drill < y->drill) - (x->drill > y->drill);
+}
+
+/* The design's drills, each once, smallest diameter first: the tools.  A
+ * number outside #1-#80 (a design drawn with --force) has diameter 0. */
+static int tool_keys(drill_key **out, size_t *nk, const plenum_design *d)
+{
+	drill_key *keys = malloc((d->nholes ? d->nholes : 1) * sizeof *keys);
+	if (!keys)
+		return plenum_error(PLENUM_ENOMEM, "out of memory planning %zu holes", d->nholes);
+	size_t n = 0;
+	for (size_t i = 0; i < d->nholes; i++) {
+		size_t k = 0;
+		while (k < n && keys[k].drill != d->holes[i].drill)
+			k++;
+		if (k == n) {
+			keys[n].drill = d->holes[i].drill;
+			keys[n].diameter = plenum_drill_diameter(d->holes[i].drill);
+			n++;
+		}
+	}
+	qsort(keys, n, sizeof *keys, cmp_drill);
+	*out = keys;
+	*nk = n;
+	return 0;
+}
+
+typedef struct {
+	double nn, len, design; /* m: nearest-neighbour, final and design-order rapids */
+} tour_lengths;
+
+/* The drilling order: tool after tool, each tool's holes by nearest
+ * neighbour from where the machine is, improved by 2-opt.  tools (may be
+ * NULL) get their first and count; lengths (may be NULL) the rapids. */
+static int order_tools(size_t *order, plenum_gcode_tool *tools, tour_lengths *lengths,
+                       const plenum_design *d, const drill_key *keys, size_t nk, double at_x,
+                       double at_y)
+{
+	int rc = 0;
+	size_t n = d->nholes ? d->nholes : 1;
+	double *xy = malloc(2 * n * sizeof *xy);
+	size_t *idx = malloc(n * sizeof *idx), *local = malloc(n * sizeof *local);
+	tour_lengths L = {0, 0, 0};
+	double design_at_x = at_x, design_at_y = at_y;
+	size_t pos = 0;
+	if (!xy || !idx || !local) {
+		rc = plenum_error(PLENUM_ENOMEM, "out of memory planning %zu holes", d->nholes);
+		goto done;
+	}
+	for (size_t t = 0; t < nk; t++) {
+		size_t m = 0;
+		for (size_t i = 0; i < d->nholes; i++)
+			if (d->holes[i].drill == keys[t].drill) {
+				idx[m] = i;
+				xy[2 * m] = d->holes[i].x;
+				xy[2 * m + 1] = d->holes[i].y;
+				m++;
+			}
+		if (tools) {
+			tools[t].first = pos;
+			tools[t].count = m;
+		}
+		L.design += plenum_gcode_path_length(xy, NULL, m, design_at_x, design_at_y);
+		design_at_x = xy[2 * (m - 1)];
+		design_at_y = xy[2 * (m - 1) + 1];
+		double nn, len;
+		if ((rc = plenum_gcode_order_points(local, xy, m, at_x, at_y, &nn, &len)) < 0)
+			goto done;
+		L.nn += nn;
+		L.len += len;
+		for (size_t k = 0; k < m; k++)
+			order[pos + k] = idx[local[k]];
+		at_x = xy[2 * local[m - 1]];
+		at_y = xy[2 * local[m - 1] + 1];
+		pos += m;
+	}
+	if (lengths)
+		*lengths = L;
+done:
+	free(xy);
+	free(idx);
+	free(local);
+	return rc;
+}
+
+int plenum_gcode_drill_order(size_t *order, const plenum_design *d, double start_x,
+                             double start_y)
+{
+	drill_key *keys = NULL;
+	size_t nk = 0;
+	int rc = tool_keys(&keys, &nk, d);
+	if (rc == 0)
+		rc = order_tools(order, NULL, NULL, d, keys, nk, start_x, start_y);
+	free(keys);
+	return rc;
+}
+
+/* The material's shop practice where an option says AUTO: Highline Plastics
+ * asks polycarbonate to be peck drilled and cooled with compressed air at
+ * the drill; the pecks are one drill diameter (plenum's choice: the source
+ * gives no depth).  Acrylic's source asks for neither at these depths. */
+static double auto_peck(const plenum_gcode_plan *p, double diameter)
+{
+	return p->material == PLENUM_GCODE_MATERIAL_POLYCARBONATE ? diameter : 0.0;
+}
+
+static plenum_gcode_coolant auto_coolant(const plenum_gcode_plan *p)
+{
+	return p->material == PLENUM_GCODE_MATERIAL_POLYCARBONATE ? PLENUM_GCODE_COOLANT_FLOOD
+	                                                          : PLENUM_GCODE_COOLANT_NONE;
+}
+
+/* Speed and feed of one tool from the options or the cutting data. */
+static int tool_speeds(plenum_gcode_tool *tool, const plenum_gcode_options *o,
+                       const plenum_cutting_data *cut)
+{
+	const char *name = tool->drill ? "drill" : "the spot drill";
+	char num_txt[16] = "";
+	if (tool->drill)
+		snprintf(num_txt, sizeof num_txt, " %s", DRILL_NAME(tool->drill));
+	tool->rpm = o->rpm > 0 ? o->rpm : cut->surface_speed * 60.0 / (M_PI * tool->diameter);
+	tool->rpm = floor(tool->rpm + 0.5);
+	if (tool->rpm < PLENUM_GCODE_RPM_MIN || tool->rpm > PLENUM_GCODE_RPM_MAX)
+		return plenum_error(PLENUM_EINPUT,
+		                    "spindle speed %.0f rev/min for %s%s is outside the sane range "
+		                    "%.0f-%.0f; give a spindle speed", tool->rpm, name, num_txt,
+		                    PLENUM_GCODE_RPM_MIN, PLENUM_GCODE_RPM_MAX);
+	tool->feed = o->feed > 0 ? o->feed : tool->rpm / 60.0 * cut->flutes * cut->chip_load;
+	if (tool->feed < PLENUM_GCODE_FEED_MIN || tool->feed > PLENUM_GCODE_FEED_MAX)
+		return plenum_error(PLENUM_EINPUT,
+		                    "feed %.4g mm/min for %s%s is outside the sane range 1-5000 mm/min; "
+		                    "give a feed", tool->feed * 60e3, name, num_txt);
+	tool->exit_feed = tool->feed * o->exit_feed;
+	if (tool->exit_feed < PLENUM_GCODE_FEED_MIN)
+		return plenum_error(PLENUM_EINPUT,
+		                    "breakthrough feed %.4g mm/min for %s%s is below 1 mm/min",
+		                    tool->exit_feed * 60e3, name, num_txt);
+	return 0;
+}
+
+/* The warning for a spindle speed far from the material's surface speed:
+ * too fast melts polycarbonate and acrylic and gums the drill. */
+static void speed_warning(const plenum_gcode_plan *p, const plenum_gcode_options *o)
+{
+	if (!o->warn || p->surface_speed <= 0 || o->rpm <= 0)
+		return;
+	if (p->speed_ratio_max <= PLENUM_GCODE_SPEED_WARN &&
+	    p->speed_ratio_min >= 1.0 / PLENUM_GCODE_SPEED_WARN)
+		return;
+	const plenum_gcode_tool *lo = NULL, *hi = NULL;
+	for (size_t t = 0; t < p->ntools; t++)
+		if (p->tools[t].drill) {
+			if (!lo)
+				lo = &p->tools[t];
+			hi = &p->tools[t];
+		}
+	if (!lo)
+		return;
+	char msg[512];
+	double v = p->surface_speed * 60.0;
+	locale_t old = plenum_c_locale_push();
+	snprintf(msg, sizeof msg,
+	         "at %.0f rev/min drills %s-%s (%.2f-%.2f mm) cut at %.1f-%.1f m/min at the rim, "
+	         "%.1f-%.1f times the %.2f m/min of %s; %s: a spindle speed of %.0f-%.0f rev/min "
+	         "keeps to it",
+	         o->rpm, DRILL_NAME(lo->drill), DRILL_NAME(hi->drill), lo->diameter * 1e3, hi->diameter * 1e3,
+	         M_PI * lo->diameter * o->rpm, M_PI * hi->diameter * o->rpm, p->speed_ratio_min,
+	         p->speed_ratio_max, v, plenum_gcode_material_to_string(p->material),
+	         p->speed_ratio_max > PLENUM_GCODE_SPEED_WARN
+	                 ? "the heat melts the plastic round the hole and gums the drill"
+	                 : "the drill rubs instead of cutting",
+	         v / (M_PI * lo->diameter), v / (M_PI * hi->diameter));
+	plenum_c_locale_pop(old);
+	o->warn(msg, o->payload);
+}
+
+int plenum_gcode_plan_make(plenum_gcode_plan *out, const plenum_design *d,
+                           const plenum_gcode_options *opts)
+{
+	plenum_gcode_plan p = PLENUM_GCODE_PLAN_INIT;
+	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
+	drill_key *keys = NULL;
+	size_t nk = 0;
+	int rc;
+	*out = p;
+	if (opts)
+		o = *opts;
+	if ((rc = check_options(&o)) < 0 || (rc = check_design(d)) < 0 ||
+	    (rc = resolve_material(&p.material, d, &o)) < 0)
+		goto done;
+	p.thickness = o.thickness > 0 ? o.thickness : d->sheet.thickness;
+	switch (o.origin) {
+	case PLENUM_GCODE_ORIGIN_CENTER:
+		p.origin_x = p.origin_y = 0;
+		break;
+	case PLENUM_GCODE_ORIGIN_CORNER:
+		p.origin_x = -d->sheet.width / 2;
+		p.origin_y = -d->sheet.height / 2;
+		break;
+	case PLENUM_GCODE_ORIGIN_POINT:
+		p.origin_x = o.origin_x;
+		p.origin_y = o.origin_y;
+		break;
+	}
+	char b1[48], b2[48];
+	if (o.spot > 0 && o.spot >= p.thickness) {
+		rc = plenum_error(PLENUM_EINPUT, "spot depth %s is not less than the stock thickness %s",
+		                  mm(b1, sizeof b1, o.spot), mm(b2, sizeof b2, p.thickness));
+		goto done;
+	}
+
+	/* the tools: the spot drill, then one per drill number, smallest first */
+	if ((rc = tool_keys(&keys, &nk, d)) < 0)
+		goto done;
+	size_t spot = o.spot > 0 ? 1 : 0;
+	p.tools = calloc(nk + spot, sizeof *p.tools);
+	p.order = malloc((d->nholes ? d->nholes : 1) * sizeof *p.order);
+	if (!p.tools || !p.order) {
+		rc = plenum_error(PLENUM_ENOMEM, "out of memory planning %zu holes", d->nholes);
+		goto done;
+	}
+	p.ntools = p.nparts = nk + spot;
+	p.nholes = d->nholes;
+
+	plenum_cutting_data cut = {0, 0, 2};
+	if (p.material != PLENUM_GCODE_MATERIAL_AUTO) {
+		if ((rc = plenum_gcode_cutting_data(&cut, p.material)) < 0)
+			goto done;
+		p.surface_speed = cut.surface_speed;
+	}
+	p.coolant = o.coolant == PLENUM_GCODE_COOLANT_AUTO ? auto_coolant(&p) : o.coolant;
+
+	if (spot) {
+		plenum_gcode_tool *tool = &p.tools[0];
+		tool->drill = 0;
+		tool->number = PLENUM_GCODE_SPOT_TOOL;
+		tool->diameter = PLENUM_GCODE_SPOT_DIAMETER;
+		tool->first = 0;
+		tool->count = d->nholes;
+		tool->depth = o.spot;
+		if ((rc = tool_speeds(tool, &o, &cut)) < 0)
+			goto done;
+	}
+	p.speed_ratio_min = INFINITY;
+	p.speed_ratio_max = 0;
+	for (size_t t = 0; t < nk; t++) {
+		plenum_gcode_tool *tool = &p.tools[spot + t];
+		tool->drill = tool->number = keys[t].drill;
+		tool->diameter = keys[t].diameter;
+		tool->depth = o.depth > 0 ? o.depth
+		                          : p.thickness + o.point_factor * tool->diameter + o.breakthrough;
+		if (tool->depth > 3 * p.thickness) {
+			rc = plenum_error(PLENUM_EINPUT,
+			                  "depth %s for drill %s is more than 3 x the stock thickness %s",
+			                  mm(b1, sizeof b1, tool->depth), DRILL_NAME(tool->drill),
+			                  mm(b2, sizeof b2, p.thickness));
+			goto done;
+		}
+		if (tool->depth < p.thickness)
+			p.blind = 1;
+		tool->peck = o.peck == PLENUM_GCODE_AUTO ? auto_peck(&p, tool->diameter) : o.peck;
+		if ((rc = tool_speeds(tool, &o, &cut)) < 0)
+			goto done;
+		if (p.surface_speed > 0) {
+			double ratio = M_PI * tool->diameter * tool->rpm / 60.0 / p.surface_speed;
+			p.speed_ratio_min = fmin(p.speed_ratio_min, ratio);
+			p.speed_ratio_max = fmax(p.speed_ratio_max, ratio);
+		}
+	}
+	if (p.surface_speed <= 0)
+		p.speed_ratio_min = p.speed_ratio_max = 0;
+	/* The order starts from the sheet centre whatever the origin: the origin
+	 * is a translation, so the template's numbers hold for every program. */
+	tour_lengths L;
+	if ((rc = order_tools(p.order, p.tools + spot, &L, d, keys, nk, 0.0, 0.0)) < 0)
+		goto done;
+	p.nn_length = L.nn;
+	p.path_length = L.len;
+	p.design_length = L.design;
+	for (size_t i = 0; i < d->nholes; i++) {
+		double x = d->holes[i].x - p.origin_x, y = d->holes[i].y - p.origin_y;
+		p.min_x = i ? fmin(p.min_x, x) : x;
+		p.max_x = i ? fmax(p.max_x, x) : x;
+		p.min_y = i ? fmin(p.min_y, y) : y;
+		p.max_y = i ? fmax(p.max_y, y) : y;
+	}
+	speed_warning(&p, &o);
+	*out = p;
+	p.tools = NULL;
+	p.order = NULL;
+	rc = 0;
+done:
+	free(p.tools);
+	free(p.order);
+	free(keys);
+	return rc;
+}
+
+int plenum_gcode_one_program(const plenum_gcode_plan *plan, const plenum_gcode_options *opts)
+{
+	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
+	if (opts)
+		o = *opts;
+	if (plan->ntools <= 1 || o.tool_length == PLENUM_GCODE_SAME_STICKOUT)
+		return 1;
+	return (o.dialect == PLENUM_GCODE_GRBL && o.keep_m6) ||
+	       (o.dialect == PLENUM_GCODE_GENERIC && !o.no_m6);
+}
+
+/* ---- writing ---- */
+
+typedef struct {
+	plenum_buf *b;
+	const plenum_gcode_options *o;
+	const plenum_gcode_plan *p;
+	double scale;  /* program units per metre */
+	int decimals;  /* coordinates */
+	int feed_decimals;
+	int silent;    /* 1: moves are only timed, not written (a canned cycle's) */
+	double x, y, z; /* m, program frame, where the machine is */
+	int xy_known, z_known; /* 0 after a move in machine coordinates */
+	double t_feed, t_rapid, t_dwell; /* s */
+	int rc;
+} writer;
+
+/* A number with at most `decimals` places, trailing zeros dropped, never "-0". */
+static const char *num(char *buf, size_t n, double v, int decimals)
+{
+	locale_t old = plenum_c_locale_push();
+	snprintf(buf, n, "%.*f", decimals, v);
+	plenum_c_locale_pop(old);
+	char *dot = strchr(buf, '.');
+	if (dot) {
+		char *end = buf + strlen(buf) - 1;
+		while (end > dot && *end == '0')
+			*end-- = '\0';
+		if (end == dot)
+			*end = '\0';
+	}
+	if (!strcmp(buf, "-0"))
+		snprintf(buf, n, "0");
+	return buf;
+}
+
+static const char *len_txt(writer *w, char *buf, size_t n, double m)
+{
+	return num(buf, n, m * w->scale, w->decimals);
+}
+
+static const char *feed_txt(writer *w, char *buf, size_t n, double mps)
+{
+	return num(buf, n, mps * 60 * w->scale, w->feed_decimals);
+}
+
+static void emit(writer *w, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void emit(writer *w, const char *fmt, ...)
+{
+	if (w->rc < 0 || w->silent)
+		return;
+	char line[512];
+	va_list ap;
+	va_start(ap, fmt);
+	locale_t old = plenum_c_locale_push();
+	int n = vsnprintf(line, sizeof line, fmt, ap);
+	plenum_c_locale_pop(old);
+	va_end(ap);
+	if (n < 0 || (size_t)n >= sizeof line) {
+		w->rc = plenum_error(PLENUM_EINPUT, "a G-code line is too long");
+		return;
+	}
+	if ((w->rc = plenum_buf_append(w->b, line, (size_t)n)) == 0)
+		w->rc = plenum_buf_append(w->b, "\n", 1);
+}
+
+/* Text from the design or a message, made safe inside a comment: it cannot
+ * close the comment or start a control word. */
+static void clean_text(char *clean, size_t size, const char *text)
+{
+	size_t n = 0;
+	for (const char *s = text; *s && n + 1 < size; s++) {
+		unsigned char c = (unsigned char)*s;
+		clean[n++] = (c < 0x20 || c > 0x7e || c == '(' || c == ')' || c == ';' || c == '%') ? '_' : (char)c;
+	}
+	clean[n] = '\0';
+}
+
+/* A comment in the dialect's syntax. */
+static void comment(writer *w, const char *text)
+{
+	char clean[256];
+	clean_text(clean, sizeof clean, text);
+	if (w->o->dialect == PLENUM_GCODE_GRBL)
+		emit(w, "; %s", clean);
+	else
+		emit(w, "(%s)", clean);
+}
+
+static void vcommentf(writer *w, int msg, const char *fmt, va_list ap)
+{
+	char text[256], clean[256];
+	locale_t old = plenum_c_locale_push();
+	vsnprintf(text, sizeof text, fmt, ap);
+	plenum_c_locale_pop(old);
+	if (msg && w->o->dialect == PLENUM_GCODE_LINUXCNC) {
+		clean_text(clean, sizeof clean, text);
+		emit(w, "(MSG, %s)", clean);
+	} else {
+		comment(w, text);
+	}
+}
+
+static void commentf(writer *w, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void commentf(writer *w, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vcommentf(w, 0, fmt, ap);
+	va_end(ap);
+}
+
+/* An operator prompt: (MSG, ...) on LinuxCNC, which shows it, else a comment. */
+static void messagef(writer *w, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void messagef(writer *w, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vcommentf(w, 1, fmt, ap);
+	va_end(ap);
+}
+
+/* ---- moves, timed as they are written ---- */
+
+static void rapid_xy(writer *w, double x, double y)
+{
+	char bx[48], by[48];
+	emit(w, "G0 X%s Y%s", len_txt(w, bx, sizeof bx, x), len_txt(w, by, sizeof by, y));
+	if (w->xy_known)
+		w->t_rapid += hypot(x - w->x, y - w->y) / w->o->rapid_rate;
+	w->x = x;
+	w->y = y;
+	w->xy_known = 1;
+}
+
+static void rapid_z(writer *w, double z)
+{
+	char bz[48];
+	emit(w, "G0 Z%s", len_txt(w, bz, sizeof bz, z));
+	if (w->z_known)
+		w->t_rapid += fabs(z - w->z) / w->o->rapid_rate;
+	w->z = z;
+	w->z_known = 1;
+}
+
+static void feed_z(writer *w, double z, double feed)
+{
+	char bz[48], bf[48];
+	emit(w, "G1 Z%s F%s", len_txt(w, bz, sizeof bz, z), feed_txt(w, bf, sizeof bf, feed));
+	w->t_feed += fabs(z - w->z) / feed;
+	w->z = z;
+}
+
+static void dwell(writer *w, double s)
+{
+	char b[48];
+	emit(w, "G4 P%s", num(b, sizeof b, s, 3));
+	w->t_dwell += s;
+}
+
+/* Up to the park height and, when with_xy, over to the park position
+ * (tool changes and the end; a program's start rises only). */
+static void park(writer *w, int with_xy)
+{
+	const plenum_gcode_options *o = w->o;
+	char a[48], b[48];
+	switch (o->park) {
+	case PLENUM_GCODE_PARK_G53:
+		emit(w, "G53 G0 Z%s", len_txt(w, a, sizeof a, o->park_z));
+		w->z_known = 0;
+		if (with_xy && o->park_xy) {
+			emit(w, "G53 G0 X%s Y%s", len_txt(w, a, sizeof a, o->park_x),
+			     len_txt(w, b, sizeof b, o->park_y));
+			w->xy_known = 0;
+		}
+		break;
+	case PLENUM_GCODE_PARK_G30:
+		/* G30 with an incremental Z0: the intermediate point is here, and only
+		 * Z goes to the stored height; then every axis to the G30 position */
+		emit(w, "G91 G30 Z0");
+		emit(w, "G90");
+		w->z_known = 0;
+		if (with_xy) {
+			emit(w, "G30");
+			w->xy_known = 0;
+		}
+		break;
+	case PLENUM_GCODE_PARK_WORK:
+		rapid_z(w, o->change_z);
+		break;
+	}
+}
+
+static const char *coolant_word(const plenum_gcode_plan *p)
+{
+	return p->coolant == PLENUM_GCODE_COOLANT_MIST ? "M7"
+	       : p->coolant == PLENUM_GCODE_COOLANT_FLOOD ? "M8" : NULL;
+}
+
+static void stop_spindle(writer *w)
+{
+	emit(w, coolant_word(w->p) ? "M5 M9" : "M5");
+}
+
+static void start_spindle(writer *w, const plenum_gcode_tool *t)
+{
+	emit(w, "S%.0f M3", t->rpm);
+	if (w->o->spinup > 0 && w->o->dialect != PLENUM_GCODE_GENERIC)
+		dwell(w, w->o->spinup);
+	if (coolant_word(w->p))
+		emit(w, "%s", coolant_word(w->p));
+}
+
+static const char *tool_name(char *buf, size_t n, const plenum_gcode_tool *t)
+{
+	char a[48];
+	if (t->drill)
+		snprintf(buf, n, "drill %s, %s mm", DRILL_NAME(t->drill), num(a, sizeof a, t->diameter * 1e3, 4));
+	else
+		snprintf(buf, n, "the 1/8 in 90 deg spot drill");
+	return buf;
+}
+
+/* Loading tool t.  first: the first tool of its program, loaded (and
+ * touched off) before the program runs; split: one program per tool. */
+static void load_tool(writer *w, const plenum_gcode_tool *t, int split, int first)
+{
+	const plenum_gcode_options *o = w->o;
+	char name[96];
+	int touch = o->tool_length == PLENUM_GCODE_TOUCH_OFF;
+	int m6 = o->dialect == PLENUM_GCODE_GRBL ? o->keep_m6 : !o->no_m6;
+	tool_name(name, sizeof name, t);
+	if (first && (touch || !split || t == w->p->tools))
+		messagef(w, "%s: tool %d, %s. Before it runs: load it and set Z0 on the stock top with it",
+		         split ? "this program" : "first", t->number, name);
+	else if (first)
+		messagef(w, "this program: tool %d, %s. Before it runs: load it at the same stick-out as "
+		         "the first drill, Z0 stays", t->number, name);
+	else if (touch)
+		messagef(w, "tool change: load tool %d, %s, and set Z0 on the stock top with it", t->number,
+		         name);
+	else
+		messagef(w, "tool change: load tool %d, %s, at the same stick-out as the first drill, "
+		         "Z0 stays", t->number, name);
+	if (m6) {
+		emit(w, "T%d M6", t->number);
+		if (o->dialect == PLENUM_GCODE_LINUXCNC)
+			emit(w, "G43 H%d", t->number);
+	} else {
+		emit(w, "T%d", t->number);
+	}
+	if (first) {
+		/* Cycle start confirms that the drill is in and Z0 is set; LinuxCNC
+		 * allows no touch-off during a pause, so the operator stops and
+		 * touches off if not */
+		if (o->dialect == PLENUM_GCODE_LINUXCNC) {
+			if (touch || t == w->p->tools)
+				messagef(w, "tool %d in the spindle and Z0 set on the stock top with it? Cycle "
+				         "start drills, if not, stop, touch off and run the program again", t->number);
+			else
+				messagef(w, "tool %d in the spindle at the same stick-out as the first drill? Cycle "
+				         "start drills, if not, stop and run the program again", t->number);
+			emit(w, "M0");
+		}
+	} else if (!m6) {
+		if (o->dialect == PLENUM_GCODE_GRBL)
+			emit(w, "M0 ; load drill tool %d, %s, at the same stick-out as the first drill, then resume",
+			     t->number, name);
+		else
+			emit(w, "M0 (load drill tool %d, %s, at the same stick-out as the first drill, then resume)",
+			     t->number, name);
+	}
+}
+
+/* Whether tool t finishes its holes at the slower breakthrough feed, and
+ * *fast, the depth (negative Z) down to which it cuts at its own feed: a
+ * drill that goes through a sheet thicker than the lead slows from the
+ * lead above the far face, before its point breaks through. */
+static int exit_zone(const writer *w, const plenum_gcode_tool *t, double *fast)
+{
+	double lead = w->o->exit_lead, thick = w->p->thickness;
+	int slow = t->drill && t->exit_feed < t->feed && t->depth > thick && thick > lead;
+	*fast = slow ? -(thick - lead) : -t->depth;
+	return slow;
+}
+
+/* One hole: the same cut in every dialect (LinuxCNC's G81/G83, expanded
+ * into moves elsewhere): rapid over the hole and down to the R plane, feed
+ * in pecks measured from R down to `fast`; when the drill breaks through
+ * below that, back to R (G99), down to just above the cut and on at the
+ * slower breakthrough feed; then up to the safe height (G98). */
+static void hole_moves(writer *w, const plenum_gcode_tool *t, double x, double y, int first)
+{
+	const plenum_gcode_options *o = w->o;
+	double bottom = -t->depth, fast;
+	int slow = exit_zone(w, t, &fast);
+	rapid_xy(w, x, y);
+	if (first || !w->z_known)
+		rapid_z(w, o->safe_z);
+	rapid_z(w, o->retract_z);
+	if (t->peck > 0) {
+		for (double cur = o->retract_z - t->peck; cur > fast; cur -= t->peck) {
+			feed_z(w, cur, t->feed);
+			rapid_z(w, o->retract_z);
+			rapid_z(w, cur + PLENUM_GCODE_PECK_CLEARANCE);
+		}
+	}
+	feed_z(w, fast, t->feed);
+	if (slow) {
+		rapid_z(w, o->retract_z);
+		rapid_z(w, fast + PLENUM_GCODE_PECK_CLEARANCE);
+		feed_z(w, bottom, t->exit_feed);
+	}
+	rapid_z(w, o->safe_z);
+}
+
+/* The holes of tool t, each with its template number. */
+static void drill_tool(writer *w, const plenum_design *d, const plenum_gcode_tool *t)
+{
+	const plenum_gcode_options *o = w->o;
+	const plenum_gcode_plan *p = w->p;
+	int lcnc = o->dialect == PLENUM_GCODE_LINUXCNC;
+	double fast;
+	int slow = exit_zone(w, t, &fast);
+	char bx[48], by[48], bz[48], br[48], bq[48], bf[48], bs[48];
+	for (size_t k = 0; k < t->count; k++) {
+		size_t idx = p->order[t->first + k];
+		const plenum_hole *h = &d->holes[idx];
+		double x = h->x - p->origin_x, y = h->y - p->origin_y;
+		commentf(w, "hole %zu: drill %s, design hole %d", t->first + k + 1, DRILL_NAME(h->drill),
+		         h->id);
+		if (!lcnc) {
+			hole_moves(w, t, x, y, k == 0);
+			continue;
+		}
+		/* LinuxCNC: the first hole's approach is written as moves, the
+		 * cycle as one line whose moves are only timed */
+		if (k == 0 || !w->z_known) {
+			rapid_xy(w, x, y);
+			rapid_z(w, o->safe_z);
+		}
+		w->silent = 1;
+		hole_moves(w, t, x, y, 0);
+		w->silent = 0;
+		len_txt(w, bx, sizeof bx, x);
+		len_txt(w, by, sizeof by, y);
+		len_txt(w, br, sizeof br, o->retract_z);
+		feed_txt(w, bf, sizeof bf, t->feed);
+		len_txt(w, bz, sizeof bz, fast);
+		const char *retract = slow ? "G99" : "G98";
+		if (!slow && k > 0) {
+			emit(w, "X%s Y%s", bx, by);
+			continue;
+		}
+		if (t->peck > 0)
+			emit(w, "%s G83 X%s Y%s Z%s R%s Q%s F%s", retract, bx, by, bz, br,
+			     len_txt(w, bq, sizeof bq, t->peck), bf);
+		else
+			emit(w, "%s G81 X%s Y%s Z%s R%s F%s", retract, bx, by, bz, br, bf);
+		if (slow) {
+			emit(w, "G0 Z%s", len_txt(w, bz, sizeof bz, fast + PLENUM_GCODE_PECK_CLEARANCE));
+			emit(w, "G1 Z%s F%s", len_txt(w, bz, sizeof bz, -t->depth),
+			     feed_txt(w, bs, sizeof bs, t->exit_feed));
+			emit(w, "G0 Z%s", len_txt(w, bz, sizeof bz, o->safe_z));
+		}
+	}
+	if (lcnc && !slow)
+		emit(w, "G80");
+}
+
+/* The body of a program for tools [t0, t1): from the first rise to M2. */
+static void body(writer *w, const plenum_design *d, size_t t0, size_t t1, int split)
+{
+	const plenum_gcode_options *o = w->o;
+	int lcnc = o->dialect == PLENUM_GCODE_LINUXCNC;
+	emit(w, "G17 G90 G94 %s", o->units == PLENUM_GCODE_MM ? "G21" : "G20");
+	if (lcnc)
+		emit(w, "G40 G49 G80");
+	/* start safe: spindle off and up before any move sideways */
+	stop_spindle(w);
+	park(w, 0);
+	for (size_t t = t0; t < t1; t++) {
+		const plenum_gcode_tool *tl = &w->p->tools[t];
+		if (t > t0) {
+			stop_spindle(w);
+			park(w, 1);
+		}
+		load_tool(w, tl, split, t == t0);
+		start_spindle(w, tl);
+		drill_tool(w, d, tl);
+	}
+	stop_spindle(w);
+	park(w, 1);
+	emit(w, "M2");
+}
+
+static void duration(char *buf, size_t n, double s)
+{
+	long r = lround(s);
+	if (r >= 60)
+		snprintf(buf, n, "%ld min %ld s", r / 60, r % 60);
+	else
+		snprintf(buf, n, "%ld s", r);
+}
+
+static void header(writer *w, const plenum_design *d, size_t t0, size_t t1, int split,
+                   const writer *timed)
+{
+	const plenum_gcode_options *o = w->o;
+	const plenum_gcode_plan *p = w->p;
+	const char *u = o->units == PLENUM_GCODE_MM ? "mm" : "in";
+	char a[48], b[48], c[48], e[48], name[96];
+	commentf(w, "plenum %s gcode: design %.100s, %zu holes", PLENUM_VERSION, d->name, d->nholes);
+	if (split) {
+		const plenum_gcode_tool *t = &p->tools[t0];
+		if (t->count == 1)
+			commentf(w, "program %zu of %zu: tool %d, %s, template hole %zu", t0 + 1, p->nparts,
+			         t->number, tool_name(name, sizeof name, t), t->first + 1);
+		else
+			commentf(w, "program %zu of %zu: tool %d, %s, template holes %zu to %zu", t0 + 1,
+			         p->nparts, t->number, tool_name(name, sizeof name, t), t->first + 1,
+			         t->first + t->count);
+	}
+	commentf(w, "dialect %s, units %s", plenum_gcode_dialect_to_string(o->dialect), u);
+	if (o->origin == PLENUM_GCODE_ORIGIN_POINT)
+		commentf(w, "origin X0 Y0 at X%s Y%s %s from the sheet centre, Z0 on the stock top",
+		         len_txt(w, a, sizeof a, p->origin_x), len_txt(w, b, sizeof b, p->origin_y), u);
+	else
+		commentf(w, "origin X0 Y0 at the sheet %s, Z0 on the stock top",
+		         o->origin == PLENUM_GCODE_ORIGIN_CENTER ? "centre" : "lower-left corner");
+	commentf(w, "sheet %s x %s %s, stock thickness %s %s, material %s",
+	         len_txt(w, a, sizeof a, d->sheet.width), len_txt(w, b, sizeof b, d->sheet.height), u,
+	         len_txt(w, c, sizeof c, p->thickness), u,
+	         p->material == PLENUM_GCODE_MATERIAL_AUTO ? "given speeds"
+	                                                 : plenum_gcode_material_to_string(p->material));
+	commentf(w, "job extent X %s to %s, Y %s to %s %s: the hole centres", len_txt(w, a, sizeof a, p->min_x),
+	         len_txt(w, b, sizeof b, p->max_x), len_txt(w, c, sizeof c, p->min_y),
+	         len_txt(w, e, sizeof e, p->max_y), u);
+	comment(w, "hole numbers are the template's: the drilling order is the same for every origin");
+	double below = 0;
+	for (size_t t = t0; t < t1; t++)
+		below = fmax(below, p->tools[t].depth - p->thickness);
+	if (below > 0)
+		commentf(w, "backing board: clamp the sheet flat on a sacrificial board, MDF or plywood, "
+		         "the drills go %s %s into it", len_txt(w, a, sizeof a, below), u);
+	if (o->tool_length == PLENUM_GCODE_TOUCH_OFF)
+		comment(w, split || p->ntools == 1
+		               ? "tool lengths: touch-off per drill: load the drill and set Z0 on the stock "
+		                 "top with it before the program, tool table lengths stay 0"
+		               : "tool lengths: touch-off per drill: at each M6 the sender or controller "
+		                 "must let you set Z0 on the stock top with the new drill");
+	else
+		comment(w, "tool lengths: the same stick-out for every drill, set with a gauge or a depth "
+		           "collar, Z0 is set once, with the first drill, tool table lengths are 0");
+	switch (o->park) {
+	case PLENUM_GCODE_PARK_G53:
+		if (o->park_xy)
+			commentf(w, "park: G53 Z%s then G53 X%s Y%s, machine coordinates: home the machine first",
+			         len_txt(w, a, sizeof a, o->park_z), len_txt(w, b, sizeof b, o->park_x),
+			         len_txt(w, c, sizeof c, o->park_y));
+		else
+			commentf(w, "park: G53 Z%s, machine coordinates, near the top of Z travel once homed: "
+			         "home the machine first", len_txt(w, a, sizeof a, o->park_z));
+		break;
+	case PLENUM_GCODE_PARK_G30:
+		comment(w, "park: the G30 position, stored beforehand with G30.1; Z rises first");
+		break;
+	case PLENUM_GCODE_PARK_WORK:
+		commentf(w, "park: Z%s %s above the stock top, work coordinates",
+		         len_txt(w, a, sizeof a, o->change_z), u);
+		break;
+	}
+	size_t changes = t1 - t0 - 1;
+	commentf(w, "tool changes: %zu in this program, at the park position%s", changes,
+	         split && p->nparts > 1 ? ", the next drill has its own program" : "");
+	commentf(w, "heights %s: safe %s, retract %s", u, len_txt(w, a, sizeof a, o->safe_z),
+	         len_txt(w, b, sizeof b, o->retract_z));
+	if (p->material == PLENUM_GCODE_MATERIAL_POLYCARBONATE)
+		commentf(w, "polycarbonate: %.2f m/min at the rim, 0.0127 mm per edge, peck drilling and "
+		         "compressed air at the drill, never cutting oil, which crazes it: Highline "
+		         "Plastics, Drilling Holes in Polycarbonate Sheet", p->surface_speed * 60);
+	else if (p->material == PLENUM_GCODE_MATERIAL_ACRYLIC)
+		commentf(w, "acrylic: %.2f m/min at the rim, 0.1 mm per revolution: Evonik, Machining "
+		         "PLEXIGLAS, 311-1, twist drills", p->surface_speed * 60);
+	int pecks = 0;
+	for (size_t t = t0; t < t1; t++)
+		pecks |= p->tools[t].peck > 0;
+	if (pecks)
+		commentf(w, "pecks: %s%s", o->peck == PLENUM_GCODE_AUTO ? "one drill diameter each" : "as given",
+		         o->dialect == PLENUM_GCODE_LINUXCNC ? ", G83 Q" : "");
+	if (coolant_word(p))
+		commentf(w, "coolant: %s with the spindle, for the air blast at the drill%s", coolant_word(p),
+		         p->coolant == PLENUM_GCODE_COOLANT_MIST && o->dialect == PLENUM_GCODE_GRBL
+		                 ? ", GRBL needs ENABLE_M7 for it"
+		                 : "");
+	if (o->exit_feed < 1)
+		commentf(w, "breakthrough: feed x %s from %s %s above the far face down, so that the drill "
+		         "does not chip the sheet as it exits", num(a, sizeof a, o->exit_feed, 3),
+		         len_txt(w, b, sizeof b, o->exit_lead), u);
+	if (o->spot > 0)
+		commentf(w, "spot drill pass first: tool %d, a 1/8 in 90 deg spot drill, %s %s deep at "
+		         "every hole", PLENUM_GCODE_SPOT_TOOL, len_txt(w, a, sizeof a, o->spot), u);
+	for (size_t t = t0; t < t1; t++) {
+		const plenum_gcode_tool *tl = &p->tools[t];
+		if (!tl->drill) {
+			commentf(w, "T%d: spot drill, %zu holes, depth %s %s, S%.0f, F%s %s/min", tl->number,
+			         tl->count, len_txt(w, b, sizeof b, tl->depth), u, tl->rpm,
+			         feed_txt(w, c, sizeof c, tl->feed), u);
+			continue;
+		}
+		commentf(w, "T%d: drill %s, %s mm = %.4f in, %zu %s, depth %s %s, S%.0f, F%s %s/min",
+		         tl->number, DRILL_NAME(tl->drill), num(a, sizeof a, tl->diameter * 1e3, 4),
+		         plenum_drill_inches(tl->drill), tl->count, tl->count == 1 ? "hole" : "holes",
+		         len_txt(w, b, sizeof b, tl->depth), u, tl->rpm, feed_txt(w, c, sizeof c, tl->feed), u);
+	}
+	double saved = p->design_length > 0 ? 100.0 * (1 - p->path_length / p->design_length) : 0;
+	commentf(w, "rapid path %s%s %s, design order %s %s, %.1f percent shorter",
+	         split ? "of the whole job " : "", num(a, sizeof a, p->path_length * w->scale, 2), u,
+	         num(b, sizeof b, p->design_length * w->scale, 2), u, saved);
+	char tt[32], tf[32], tr[32], td[32];
+	duration(tt, sizeof tt, timed->t_feed + timed->t_rapid + timed->t_dwell);
+	duration(tf, sizeof tf, timed->t_feed);
+	duration(tr, sizeof tr, timed->t_rapid);
+	duration(td, sizeof td, timed->t_dwell);
+	commentf(w, "estimated time %s: cutting %s, rapids %s at %s %s/min, dwells %s, not counted: tool changes, "
+	         "pauses and moves to and from the park position", tt, tf, tr,
+	         feed_txt(w, a, sizeof a, o->rapid_rate), u, td);
+	if (p->surface_speed > 0 && o->rpm > 0 &&
+	    (p->speed_ratio_max > PLENUM_GCODE_SPEED_WARN ||
+	     p->speed_ratio_min < 1.0 / PLENUM_GCODE_SPEED_WARN))
+		commentf(w, "WARNING: S%.0f cuts at %.1f-%.1f times the surface speed of %s, %.2f m/min",
+		         o->rpm, p->speed_ratio_min, p->speed_ratio_max,
+		         plenum_gcode_material_to_string(p->material), p->surface_speed * 60);
+	if (p->blind)
+		comment(w, "the depth does not go through the stock: blind holes");
+}
+
+/* One program for tools [t0, t1) of plan p. */
+static int write_program(plenum_buf *out, const plenum_design *d, const plenum_gcode_options *o,
+                         const plenum_gcode_plan *p, size_t t0, size_t t1, int split)
+{
+	plenum_buf hb = PLENUM_BUF_INIT, bb = PLENUM_BUF_INIT;
+	int mm_units = o->units == PLENUM_GCODE_MM;
+	writer w = {.b = &bb, .o = o, .p = p, .scale = mm_units ? 1e3 : 1.0 / PLENUM_INCH,
+	            .decimals = mm_units ? 4 : 5, .feed_decimals = mm_units ? 1 : 3,
+	            .xy_known = 1, .z_known = 0};
+	int rc;
+	body(&w, d, t0, t1, split);
+	writer h = w;
+	h.b = &hb;
+	h.rc = 0;
+	if (o->dialect == PLENUM_GCODE_LINUXCNC)
+		emit(&h, "%%");
+	header(&h, d, t0, t1, split, &w);
+	if ((rc = w.rc) < 0 || (rc = h.rc) < 0)
+		goto done;
+	if (o->dialect == PLENUM_GCODE_LINUXCNC && (rc = plenum_buf_append(&bb, "%\n", 2)) < 0)
+		goto done;
+	size_t mark = out->len;
+	if ((rc = plenum_buf_append(out, hb.data, hb.len)) < 0 ||
+	    (rc = plenum_buf_append(out, bb.data, bb.len)) < 0) {
+		out->len = mark;
+		goto done;
+	}
+done:
+	plenum_buf_free(&hb);
+	plenum_buf_free(&bb);
+	return rc;
+}
+
+int plenum_gcode_write(plenum_buf *out, const plenum_design *d,
+                       const plenum_gcode_options *opts, plenum_gcode_plan *plan)
+{
+	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
+	plenum_gcode_plan p = PLENUM_GCODE_PLAN_INIT;
+	if (opts)
+		o = *opts;
+	if (plan)
+		*plan = p;
+	int rc = plenum_gcode_plan_make(&p, d, &o);
+	if (rc < 0)
+		goto done;
+	if (!plenum_gcode_one_program(&p, &o)) {
+		rc = plenum_error(PLENUM_EINPUT,
+		                  "%zu drills with a touch-off each cannot be one program: neither LinuxCNC "
+		                  "nor GRBL lets you set Z0 while a program is paused; write one program "
+		                  "per tool, or set every drill at the same stick-out", p.ntools);
+		goto done;
+	}
+	if ((rc = write_program(out, d, &o, &p, 0, p.ntools, 0)) < 0)
+		goto done;
+	if (plan) {
+		*plan = p;
+		p.tools = NULL;
+		p.order = NULL;
+	}
+done:
+	plenum_gcode_plan_free(&p);
+	return rc;
+}
+
+int plenum_gcode_write_part(plenum_buf *out, const plenum_design *d,
+                            const plenum_gcode_options *opts, size_t part,
+                            plenum_gcode_plan *plan)
+{
+	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
+	plenum_gcode_plan p = PLENUM_GCODE_PLAN_INIT;
+	if (opts)
+		o = *opts;
+	if (plan)
+		*plan = p;
+	int rc = plenum_gcode_plan_make(&p, d, &o);
+	if (rc < 0)
+		goto done;
+	if (part >= p.nparts) {
+		rc = plenum_error(PLENUM_EINPUT, "program %zu of a job of %zu programs", part + 1, p.nparts);
+		goto done;
+	}
+	if ((rc = write_program(out, d, &o, &p, part, part + 1, 1)) < 0)
+		goto done;
+	if (plan) {
+		*plan = p;
+		p.tools = NULL;
+		p.order = NULL;
+	}
+done:
+	plenum_gcode_plan_free(&p);
+	return rc;
+}
+
+int plenum_gcode_tool_table(plenum_buf *out, const plenum_gcode_plan *plan,
+                            const plenum_gcode_options *opts)
+{
+	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
+	if (opts)
+		o = *opts;
+	int mm_units = o.units == PLENUM_GCODE_MM;
+	double scale = mm_units ? 1e3 : 1.0 / PLENUM_INCH;
+	char line[256], dia[48];
+	size_t mark = out->len;
+	int rc = 0;
+	locale_t old = plenum_c_locale_push();
+	int n = snprintf(line, sizeof line,
+	                 ";LinuxCNC tool table written by plenum %s: tool n is ANSI number drill #n,\n"
+	                 ";diameters in %s, the program's units, which must be the machine's\n"
+	                 ";([TRAJ]LINEAR_UNITS); lengths 0: Z0 is set with each drill in the spindle\n",
+	                 PLENUM_VERSION, mm_units ? "mm" : "in");
+	plenum_c_locale_pop(old);
+	if ((rc = plenum_buf_append(out, line, (size_t)n)) < 0)
+		goto done;
+	for (size_t t = 0; t < plan->ntools; t++) {
+		const plenum_gcode_tool *tl = &plan->tools[t];
+		num(dia, sizeof dia, tl->diameter * scale, mm_units ? 4 : 5);
+		old = plenum_c_locale_push();
+		if (tl->drill)
+			n = snprintf(line, sizeof line, "T%d P%d Z0 D%s ;drill %s %.4f in %.4f mm\n", tl->number,
+			             tl->number, dia, DRILL_NAME(tl->drill), plenum_drill_inches(tl->drill),
+			             tl->diameter * 1e3);
+		else
+			n = snprintf(line, sizeof line, "T%d P%d Z0 D%s ;1/8 in 90 deg spot drill\n",
+			             tl->number, tl->number, dia);
+		plenum_c_locale_pop(old);
+		if ((rc = plenum_buf_append(out, line, (size_t)n)) < 0)
+			goto done;
+	}
+done:
+	if (rc < 0)
+		out->len = mark;
+	return rc;
+}

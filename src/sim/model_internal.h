@@ -1,0 +1,223 @@
+/* src/sim/model_internal.h: the model's layout, private to the library, and the
+ * one definition of the acceleration that every integration path shares
+ * (the scalar reference over all holes and the per-cell candidate lists give
+ * bit-identical sums because both add the acting holes in canonical order). */
+#ifndef PLENUM_MODEL_INTERNAL_H
+#define PLENUM_MODEL_INTERNAL_H
+
+#include <math.h>
+#include <stdint.h>
+#include "plenum/model.h"
+
+/* A step that comes within this many step lengths of a cone's apex (where
+ * the jet's direction turns fast) is split until it no longer does. */
+#define PLENUM_APEX_ZONE 4.0
+
+/* A cell's list holds every hole whose cone comes within this many cells of
+ * the cell, so that it serves any point that near. */
+#define PLENUM_GRID_NEAR 0.5
+
+struct plenum_model {
+	plenum_model_kind kind;
+	double w2;       /* 1/s^2, k / m: stiffness over effective mass */
+	double gamma;    /* 1/s, damping rate omega / Q, 0 for none */
+	double mass;     /* kg, the effective mass at the tip */
+	double rc, rc2;  /* m, m^2: cone radius and its square */
+	/* The driven model's jets: the widest one's support (rc plus its rim's
+	 * half-width) squared, and the cone's half-angle, 1 / L and
+	 * 1 / sin(2 a) for the lean; per hole, the inverse width of the fade at
+	 * the apex, where the rim's fade starts and its inverse width.  For the
+	 * other models sup2 is rc2 and the arrays are NULL. */
+	double sup2, half_angle, inv_len, inv_sin2a;
+	double *apex_inv, *rim0, *rim_inv;
+	double pressure; /* Pa absolute, the plenum pressure the jets see */
+	double wells;    /* J, sum of F_i r_cone (bounds the paper model's wells) */
+	size_t n;
+	/* Holes in canonical order; index n is a sentinel far away that never
+	 * acts (padding for batched lanes). */
+	double *hx, *hy; /* m */
+	double *ha;      /* m/s^2, signed: +F/m pushes away, -F/m pulls (paper) */
+	double *hf;      /* N, F_i */
+	double *hd;      /* m, diameter */
+	int *id;
+	uint64_t *key;   /* a random 64-bit key per hole; membership signatures sum them */
+	/* The same holes as records, for loading one per SIMD lane: hx, hy, ha
+	 * and the key's bits, 32-byte aligned, n + 1 of them. */
+	double (*rec)[4];
+	double afloor;   /* m^2/s^4: (PLENUM_APEX_ZONE * max |ha|)^2, see sim_internal.h */
+	/* A uniform grid over the cones' bounding box; cell c lists (ascending)
+	 * the holes whose cone disc reaches into it.  Points off the grid lie in
+	 * no cone. */
+	double gx0, gy0; /* m, lower-left corner */
+	double ginv;     /* 1/m, cells per metre */
+	double gnear2;   /* m^2, (PLENUM_GRID_NEAR cells)^2: a list serves points this near its cell */
+	int gnx, gny;
+	uint32_t *cstart; /* gnx*gny + 1 offsets into clist */
+	uint32_t *clist;
+	/* The records of clist's holes in clist's order (crec[k] is
+	 * rec[clist[k]]), so that a cell's candidates load without the
+	 * indirection; 32-byte aligned. */
+	double (*crec)[4];
+};
+
+/* The candidate list of the cell holding (x, y): *count holes from the
+ * returned array, or none when the point is off the grid. */
+static inline const uint32_t *plenum_model_cell(const plenum_model *m, double x, double y,
+                                                 uint32_t *count)
+{
+	double fx = (x - m->gx0) * m->ginv;
+	double fy = (y - m->gy0) * m->ginv;
+	/* The comparisons are false for NaN, so a broken state finds no cell. */
+	if (!(fx >= 0.0 && fy >= 0.0 && fx < (double)m->gnx && fy < (double)m->gny)) {
+		*count = 0;
+		return NULL;
+	}
+	size_t c = (size_t)fy * (size_t)m->gnx + (size_t)fx;
+	*count = m->cstart[c + 1] - m->cstart[c];
+	return m->clist + m->cstart[c];
+}
+
+/* Does hole j's cone cover (x, y)? */
+static inline int plenum_model_acts_(const plenum_model *m, size_t j, double x, double y)
+{
+	double dx = x - m->hx[j], dy = y - m->hy[j];
+	return dx * dx + dy * dy < m->rc2;
+}
+
+/* Contribution of hole j at (x, y) when it acts; returns whether it does
+ * (geometrically: inside the cone radius).  At the centre the force is 0. */
+static inline int plenum_model_jet(const plenum_model *m, size_t j, double x, double y,
+                                   double *fx, double *fy)
+{
+	double dx = x - m->hx[j];
+	double dy = y - m->hy[j];
+	double d2 = dx * dx + dy * dy;
+	if (!(d2 < m->rc2))
+		return 0;
+	if (d2 > 0.0) {
+		double f = m->ha[j] / sqrt(d2);
+		*fx = f * dx;
+		*fy = f * dy;
+	} else {
+		*fx = 0.0;
+		*fy = 0.0;
+	}
+	return 1;
+}
+
+/* The driven model's push of hole j at (x, y), added to (*sx, *sy); returns
+ * whether the tip lies under its cone (for the membership signature).
+ * docs/driven.md derives each factor. */
+static inline int plenum_model_jet_driven_(const plenum_model *m, size_t j, double x, double y,
+                                           double *sx, double *sy)
+{
+	double dx = x - m->hx[j], dy = y - m->hy[j];
+	double d2 = dx * dx + dy * dy;
+	if (!(d2 < m->sup2) || !(d2 > 0.0))
+		return d2 < m->rc2;
+	double rho = sqrt(d2);
+	/* Near the apex the jet meets both sides of the cone: the net push
+	 * grows from 0 as the share on the far side shrinks. */
+	double t = rho * m->apex_inv[j], s = t < 1.0 ? t * (2.0 - t) : 1.0;
+	/* Across the rim the cone catches less and less of the jet. */
+	double u = (rho - m->rim0[j]) * m->rim_inv[j];
+	if (u > 0.0)
+		s *= u >= 1.0 ? 0.0 : 1.0 - u * u * (3.0 - 2.0 * u);
+	/* The cone leans with the rod: the side facing the hole, toward -d,
+	 * meets the vertical jet at a - (that direction . r) / L. */
+	double lean = -(dx * x + dy * y) / rho * m->inv_len;
+	double f = m->ha[j] * s * sin(2.0 * (m->half_angle - lean)) * m->inv_sin2a / rho;
+	*sx += f * dx;
+	*sy += f * dy;
+	return d2 < m->rc2;
+}
+
+/* The position-dependent acceleration and the membership signature (the sum
+ * of the keys of the holes whose cone covers the point) through every hole:
+ * the plain scalar reference. */
+static inline void plenum_model_accel_all(const plenum_model *m, double x, double y,
+                                          double *ax, double *ay, uint64_t *sig, double *md2)
+{
+	double sx = 0.0, sy = 0.0, mn = m->rc2;
+	uint64_t s = 0;
+	for (size_t j = 0; j < m->n; j++) {
+		double dx = x - m->hx[j];
+		double dy = y - m->hy[j];
+		double d2 = dx * dx + dy * dy;
+		if (d2 < m->rc2) {
+			s += m->key[j];
+			mn = d2 < mn ? d2 : mn;
+			if (d2 > 0.0) {
+				double f = m->ha[j] / sqrt(d2);
+				sx += f * dx;
+				sy += f * dy;
+			}
+		}
+	}
+	*ax = sx - m->w2 * x;
+	*ay = sy - m->w2 * y;
+	*sig = s;
+	*md2 = mn;
+}
+
+/* The same through the cell's candidate list: bit-identical results.  *md2
+ * gets the least squared distance to the centre of an acting hole (rc2 if
+ * none), which tells when the tip nears a cone's apex. */
+static inline void plenum_model_accel_grid(const plenum_model *m, double x, double y,
+                                           double *ax, double *ay, uint64_t *sig, double *md2)
+{
+	uint32_t cnt;
+	const uint32_t *list = plenum_model_cell(m, x, y, &cnt);
+	double sx = 0.0, sy = 0.0, mn = m->rc2;
+	uint64_t s = 0;
+	for (uint32_t i = 0; i < cnt; i++) {
+		uint32_t j = list[i];
+		double dx = x - m->hx[j];
+		double dy = y - m->hy[j];
+		double d2 = dx * dx + dy * dy;
+		if (d2 < m->rc2) {
+			s += m->key[j];
+			mn = d2 < mn ? d2 : mn;
+			if (d2 > 0.0) {
+				double f = m->ha[j] / sqrt(d2);
+				sx += f * dx;
+				sy += f * dy;
+			}
+		}
+	}
+	*ax = sx - m->w2 * x;
+	*ay = sy - m->w2 * y;
+	*sig = s;
+	*md2 = mn;
+}
+
+/* The driven model's acceleration through the cell's candidate list; *md2
+ * is rc2 (its steps are never split). */
+static inline void plenum_model_accel_driven_(const plenum_model *m, double x, double y,
+                                              double *ax, double *ay, uint64_t *sig, double *md2)
+{
+	uint32_t cnt;
+	const uint32_t *list = plenum_model_cell(m, x, y, &cnt);
+	double sx = 0.0, sy = 0.0;
+	uint64_t s = 0;
+	for (uint32_t i = 0; i < cnt; i++)
+		s += plenum_model_jet_driven_(m, list[i], x, y, &sx, &sy) ? m->key[list[i]] : 0u;
+	*ax = sx - m->w2 * x;
+	*ay = sy - m->w2 * y;
+	*sig = s;
+	*md2 = m->rc2;
+}
+
+/* The acceleration of whichever model m is, for the integrators that serve
+ * more than one; the physical model's own hot paths call
+ * plenum_model_accel_grid and plenum_model_accel_all directly. */
+static inline void plenum_model_accel_point_(const plenum_model *m, double x, double y,
+                                             double *ax, double *ay, uint64_t *sig, double *md2)
+{
+	if (m->kind == PLENUM_MODEL_DRIVEN)
+		plenum_model_accel_driven_(m, x, y, ax, ay, sig, md2);
+	else
+		plenum_model_accel_grid(m, x, y, ax, ay, sig, md2);
+}
+
+#endif

@@ -1,0 +1,710 @@
+/* src/sim/sim.c: the integrators (velocity Verlet with located cone crossings,
+ * plain velocity Verlet, the paper's accumulate-acceleration scheme of its
+ * Appendix III), the driver and trajectories.  Crossing location follows
+ * the event-driven treatment of piecewise-smooth systems: integrate to the
+ * switching surface, switch the field, go on (Hairer, Norsett and Wanner,
+ * "Solving ODEs I", sec. II.6). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "sim/sim_internal.h"
+#include "plenum/common.h"
+
+const char *plenum_event_kind_to_string(plenum_event_kind k)
+{
+	return k == PLENUM_EVENT_ENTER ? "enter" : "leave";
+}
+
+const char *plenum_stop_to_string(plenum_stop s)
+{
+	switch (s) {
+	case PLENUM_STOP_DONE: return "done";
+	case PLENUM_STOP_OBSERVER: return "observer";
+	case PLENUM_STOP_DIVERGED: return "diverged";
+	}
+	return "unknown";
+}
+
+/* ---- crossing location ---- */
+
+/* The union of two ascending candidate lists, written ascending into out. */
+static size_t merge_lists(const uint32_t *a, uint32_t na, const uint32_t *b, uint32_t nb,
+                          uint32_t *out)
+{
+	size_t i = 0, j = 0, k = 0;
+	while (i < na || j < nb) {
+		if (j >= nb || (i < na && a[i] < b[j]))
+			out[k++] = a[i++];
+		else if (i >= na || b[j] < a[i])
+			out[k++] = b[j++];
+		else {
+			out[k++] = a[i++];
+			j++;
+		}
+	}
+	return k;
+}
+
+/* Holes that may cover p or q (ascending): p's cell's list when q is near
+ * enough for it (see build_grid), else the union of both cells' lists, or every hole.  *list
+ * gets the holes, the return value their count; *buf may be reallocated. */
+static size_t near_holes(const plenum_model *m, int all, double px, double py, double qx,
+                         double qy, const uint32_t **list, uint32_t **buf, size_t *cap,
+                         uint32_t *stackbuf)
+{
+	uint32_t na, nb;
+	const uint32_t *a = all ? NULL : plenum_model_cell(m, px, py, &na);
+	double dx = qx - px, dy = qy - py;
+	if (!all && dx * dx + dy * dy < m->gnear2) {
+		*list = a;
+		return na;
+	}
+	const uint32_t *b = all ? NULL : plenum_model_cell(m, qx, qy, &nb);
+	size_t need = all ? m->n : (size_t)na + nb;
+	if (need > *cap) {
+		uint32_t *nbuf = *buf == stackbuf ? NULL : *buf;
+		nbuf = realloc(nbuf, need * sizeof *nbuf);
+		if (!nbuf)
+			return (size_t)-1;
+		*buf = nbuf;
+		*cap = need;
+	}
+	*list = *buf;
+	if (all) {
+		for (size_t j = 0; j < m->n; j++)
+			(*buf)[j] = (uint32_t)j;
+		return m->n;
+	}
+	return merge_lists(a, na, b, nb, *buf);
+}
+
+/* Position after a drift of s from (x, v) under constant acceleration a:
+ * the same expression as the Verlet step's drift, so that s = h reproduces
+ * the step's end bit for bit. */
+static inline double drift(double x, double v, double a, double s)
+{
+	return x + s * (v + (0.5 * s) * a);
+}
+
+/* The squared distance from (x, y) to hole j's centre. */
+static inline double sqdist(const plenum_model *m, size_t j, double x, double y)
+{
+	double dx = x - m->hx[j], dy = y - m->hy[j];
+	return dx * dx + dy * dy;
+}
+
+/* g(t) = |drift(t) - h_j|^2 - rc^2 and, in *dg, its derivative. */
+static inline double boundary(const plenum_model *m, size_t j, const plenum_state *s, double ax,
+                              double ay, double t, double *dg)
+{
+	double gx = drift(s->x, s->vx, ax, t) - m->hx[j], gy = drift(s->y, s->vy, ay, t) - m->hy[j];
+	*dg = 2.0 * (gx * (s->vx + t * ax) + gy * (s->vy + t * ay));
+	return gx * gx + gy * gy - m->rc2;
+}
+
+/* The time in (0, h] at which hole j's cone boundary is crossed, the
+ * returned time lying on the far side; g0 and g1 are g(0) and g(h), which
+ * the caller has (the squared distances at the step's ends less rc^2).
+ * Newton's method kept inside a bracket that starts as [0, h] (an iterate
+ * with g exactly 0 is the root: it ends the iteration), then a probe either
+ * side of its answer; should that not close the bracket, regula falsi with
+ * the Illinois modification finishes.  The batched lanes repeat these
+ * operations in this order (src/sim_fast.c, vcross). */
+static double crossing_time(const plenum_model *m, size_t j, const plenum_state *s, double ax,
+                            double ay, double h, int in0, double g0, double g1)
+{
+	double lo = 0.0, hi = h, d;
+	double glo = g0, ghi = g1;
+	double tol = h * 1e-12;
+	double t = (lo * ghi - hi * glo) / (ghi - glo);
+	if (!(t > lo && t < hi))
+		t = 0.5 * (lo + hi);
+	for (int it = 0; it < 8; it++) {
+		double g = boundary(m, j, s, ax, ay, t, &d);
+		if ((g < 0.0) == in0) {
+			lo = t;
+			glo = g;
+		} else {
+			hi = t;
+			ghi = g;
+		}
+		if (g == 0.0)
+			break;
+		double next = d != 0.0 ? t - g / d : 0.5 * (lo + hi);
+		if (!(next > lo && next < hi))
+			next = 0.5 * (lo + hi);
+		double step = next - t;
+		t = next;
+		if (fabs(step) < tol)
+			break;
+	}
+	double probe[2] = {t - tol, t + tol};
+	for (int k = 0; k < 2; k++) {
+		if (!(probe[k] > lo && probe[k] < hi))
+			continue;
+		double g = boundary(m, j, s, ax, ay, probe[k], &d);
+		if ((g < 0.0) == in0) {
+			lo = probe[k];
+			glo = g;
+		} else {
+			hi = probe[k];
+			ghi = g;
+		}
+	}
+	int side = 0;
+	for (int it = 0; it < 100 && hi - lo > 2.5 * tol; it++) {
+		double u = (lo * ghi - hi * glo) / (ghi - glo);
+		if (!(u > lo && u < hi))
+			u = 0.5 * (lo + hi);
+		double g = boundary(m, j, s, ax, ay, u, &d);
+		if ((g < 0.0) == in0) {
+			lo = u;
+			glo = g;
+			if (side == -1)
+				ghi *= 0.5;
+			side = -1;
+		} else {
+			hi = u;
+			ghi = g;
+			if (side == 1)
+				glo *= 0.5;
+			side = 1;
+		}
+	}
+	return hi;
+}
+
+static void emit_changes(const plenum_model *m, const uint32_t *list, size_t n, double px,
+                         double py, double qx, double qy, double t, plenum_event_fn ev,
+                         void *payload)
+{
+	for (size_t i = 0; i < n; i++) {
+		size_t j = list[i];
+		int a = plenum_model_acts_(m, j, px, py), b = plenum_model_acts_(m, j, qx, qy);
+		if (a == b)
+			continue;
+		plenum_event e = {b ? PLENUM_EVENT_ENTER : PLENUM_EVENT_LEAVE, t, m->id[j], j, qx, qy};
+		ev(&e, payload);
+	}
+}
+
+typedef struct {
+	const plenum_model *m;
+	int all;
+	plenum_event_fn ev;
+	void *payload;
+	uint32_t *buf;
+	size_t cap;
+	uint32_t stackbuf[64];
+} resolver;
+
+#define MAX_SPLIT 16   /* an apex step is halved at most this often */
+#define MAX_CROSSINGS 64 /* crossings located in one piece, beyond that plain steps */
+
+/* Integrates one piece of length h: splits it near an apex, else steps to
+ * each boundary crossing in turn.  The batched lanes repeat its common case
+ * (one crossing, no apex) operation for operation (src/sim_fast.c, vcross):
+ * a change here must be made there too, and tests/unit/test_evaluate.c
+ * compares the two release by release. */
+static void piece(resolver *r, plenum_state *s, double h, int depth, const plenum_step_end_ *e)
+{
+	const plenum_model *m = r->m;
+	double rem = h;
+	double t0 = s->t;
+	for (int iter = 0; rem > 0.0; iter++) {
+		double hh = 0.5 * rem;
+		double ax = s->ax, ay = s->ay;
+		if (m->gamma != 0.0) {
+			ax -= m->gamma * s->vx;
+			ay -= m->gamma * s->vy;
+		}
+		double vhx = s->vx + hh * ax, vhy = s->vy + hh * ay;
+		double x1 = s->x + rem * vhx, y1 = s->y + rem * vhy;
+		double a1x, a1y, md2;
+		uint64_t sig1;
+		if (iter == 0 && e) {
+			/* The caller's step computed the same end. */
+			a1x = e->ax;
+			a1y = e->ay;
+			sig1 = e->sig;
+			md2 = e->md2;
+		} else {
+			plenum_accel_(m, r->all, x1, y1, &a1x, &a1y, &sig1, &md2);
+		}
+		double zone2 = plenum_apex_zone2_(m, rem, vhx, vhy);
+		/* A whole step asks only about its end, as the inline step does (its
+		 * start was the previous step's end); pieces ask about both ends. */
+		/* Split when either end is near an apex (see plenum_verlet_step_). */
+		if (depth < MAX_SPLIT && (md2 < zone2 || s->md2 < zone2)) {
+			double first = 0.5 * rem;
+			piece(r, s, first, depth + 1, NULL);
+			piece(r, s, rem - first, depth + 1, NULL);
+			s->t = t0 + h;
+			return;
+		}
+		/* The candidates matter only when the cones covering the ends differ. */
+		size_t n = 0;
+		const uint32_t *list = NULL;
+		if (sig1 != s->sig) {
+			n = near_holes(m, r->all, s->x, s->y, x1, y1, &list, &r->buf, &r->cap,
+			               r->stackbuf);
+			if (n == (size_t)-1)
+				n = 0;
+		}
+		size_t best = (size_t)-1;
+		double sbest = rem;
+		if (sig1 != s->sig && iter < MAX_CROSSINGS) {
+			for (size_t i = 0; i < n; i++) {
+				size_t j = list[i];
+				/* boundary() at 0 and at rem, the same expressions. */
+				double g0 = sqdist(m, j, s->x, s->y) - m->rc2;
+				double g1 = sqdist(m, j, x1, y1) - m->rc2;
+				int in0 = g0 < 0.0;
+				if (in0 == (g1 < 0.0))
+					continue;
+				double sj = crossing_time(m, j, s, ax, ay, rem, in0, g0, g1);
+				if (best == (size_t)-1 || sj < sbest || (sj == sbest && j < best)) {
+					sbest = sj;
+					best = j;
+				}
+			}
+		}
+		if (best == (size_t)-1) {
+			/* Nothing to locate: the plain step. */
+			if (r->ev && sig1 != s->sig)
+				emit_changes(m, list, n, s->x, s->y, x1, y1, t0 + h, r->ev, r->payload);
+			plenum_verlet_close_(s, m, hh, x1, y1, vhx, vhy, a1x, a1y, sig1, md2);
+			break;
+		}
+		/* Drift to the crossing, then close the kick with the field of the
+		 * cones that covered the start (the field the sub-step lived in). */
+		double xs = drift(s->x, s->vx, ax, sbest), ys = drift(s->y, s->vy, ay, sbest);
+		double ox = 0.0, oy = 0.0;
+		for (size_t i = 0; i < n; i++) {
+			size_t j = list[i];
+			if (!plenum_model_acts_(m, j, s->x, s->y))
+				continue;
+			double dx = xs - m->hx[j], dy = ys - m->hy[j];
+			double d2 = dx * dx + dy * dy;
+			if (d2 > 0.0) {
+				double f = m->ha[j] / sqrt(d2);
+				ox += f * dx;
+				oy += f * dy;
+			}
+		}
+		ox -= m->w2 * xs;
+		oy -= m->w2 * ys;
+		double hs = 0.5 * sbest;
+		double vxs = s->vx + hs * ax + hs * ox, vys = s->vy + hs * ay + hs * oy;
+		if (m->gamma != 0.0) {
+			vxs /= 1.0 + hs * m->gamma;
+			vys /= 1.0 + hs * m->gamma;
+		}
+		double gx, gy, gd2;
+		uint64_t gsig;
+		plenum_accel_(m, r->all, xs, ys, &gx, &gy, &gsig, &gd2);
+		if (r->ev)
+			emit_changes(m, list, n, s->x, s->y, xs, ys, t0 + (h - rem) + sbest, r->ev,
+			             r->payload);
+		s->x = xs;
+		s->y = ys;
+		s->vx = vxs;
+		s->vy = vys;
+		s->ax = gx;
+		s->ay = gy;
+		s->sig = gsig;
+		s->md2 = gd2;
+		rem -= sbest;
+	}
+	s->t = t0 + h;
+}
+
+void plenum_verlet_resolve_(plenum_state *s, const plenum_model *m, double h, int all,
+                            plenum_event_fn ev, void *payload)
+{
+	resolver r;
+	r.m = m;
+	r.all = all;
+	r.ev = ev;
+	r.payload = payload;
+	r.buf = r.stackbuf;
+	r.cap = 64;
+	piece(&r, s, h, 0, NULL);
+	if (r.buf != r.stackbuf)
+		free(r.buf);
+}
+
+void plenum_verlet_resolve_end_(plenum_state *s, const plenum_model *m, double h, int all,
+                                const plenum_step_end_ *e)
+{
+	resolver r;
+	r.m = m;
+	r.all = all;
+	r.ev = NULL;
+	r.payload = NULL;
+	r.buf = r.stackbuf;
+	r.cap = 64;
+	piece(&r, s, h, 0, e);
+	if (r.buf != r.stackbuf)
+		free(r.buf);
+}
+
+/* ---- the integrators ---- */
+
+static void start_common(plenum_state *s, const plenum_model *m)
+{
+	plenum_model_accel_point_(m, s->x, s->y, &s->ax, &s->ay, &s->sig, &s->md2);
+}
+
+static void step_verlet(plenum_state *s, const plenum_model *m, double dt, plenum_event_fn ev,
+                        void *payload)
+{
+	/* With events every step goes through the resolver, which reports the
+	 * located crossings; its plain case is the inline step's arithmetic. */
+	if (ev)
+		plenum_verlet_resolve_(s, m, dt, 0, ev, payload);
+	else
+		plenum_verlet_step_(s, m, dt, 0);
+}
+
+/* Emits the crossings between two step ends, for the schemes that do not
+ * locate them. */
+static void step_end_events(const plenum_model *m, double px, double py, uint64_t psig,
+                            const plenum_state *s, plenum_event_fn ev, void *payload)
+{
+	if (!ev || psig == s->sig)
+		return;
+	uint32_t stackbuf[64];
+	uint32_t *buf = stackbuf;
+	size_t cap = 64;
+	const uint32_t *list = NULL;
+	size_t n = near_holes(m, 0, px, py, s->x, s->y, &list, &buf, &cap, stackbuf);
+	if (n != (size_t)-1)
+		emit_changes(m, list, n, px, py, s->x, s->y, s->t, ev, payload);
+	if (buf != stackbuf)
+		free(buf);
+}
+
+static void step_verlet_plain(plenum_state *s, const plenum_model *m, double dt,
+                              plenum_event_fn ev, void *payload)
+{
+	double px = s->x, py = s->y, md2;
+	uint64_t psig = s->sig;
+	double hh = 0.5 * dt;
+	double ax = s->ax, ay = s->ay;
+	if (m->gamma != 0.0) {
+		ax -= m->gamma * s->vx;
+		ay -= m->gamma * s->vy;
+	}
+	double vhx = s->vx + hh * ax, vhy = s->vy + hh * ay;
+	s->x += dt * vhx;
+	s->y += dt * vhy;
+	plenum_model_accel_point_(m, s->x, s->y, &s->ax, &s->ay, &s->sig, &md2);
+	s->vx = vhx + hh * s->ax;
+	s->vy = vhy + hh * s->ay;
+	if (m->gamma != 0.0) {
+		s->vx /= 1.0 + hh * m->gamma;
+		s->vy /= 1.0 + hh * m->gamma;
+	}
+	s->t += dt;
+	step_end_events(m, px, py, psig, s, ev, payload);
+}
+
+/* The paper's Appendix III: the acceleration at the current position is
+ * added to the running sum a_sum, and x += a_sum dt^2 / 2.  Kept as the
+ * velocity v = a_sum dt / 2, this is symplectic Euler with half the
+ * acceleration, hence a period sqrt(2) too long. */
+static void step_paper(plenum_state *s, const plenum_model *m, double dt, plenum_event_fn ev,
+                       void *payload)
+{
+	double px = s->x, py = s->y, md2;
+	uint64_t psig = s->sig;
+	double ax = s->ax, ay = s->ay;
+	if (m->gamma != 0.0) {
+		ax -= m->gamma * s->vx;
+		ay -= m->gamma * s->vy;
+	}
+	s->vx += 0.5 * dt * ax;
+	s->vy += 0.5 * dt * ay;
+	s->x += dt * s->vx;
+	s->y += dt * s->vy;
+	plenum_model_accel_point_(m, s->x, s->y, &s->ax, &s->ay, &s->sig, &md2);
+	s->t += dt;
+	step_end_events(m, px, py, psig, s, ev, payload);
+}
+
+static const plenum_integrator integrators[] = {
+	{"verlet", "velocity Verlet, cone crossings located within the step", start_common,
+	 step_verlet},
+	{"verlet-plain", "velocity Verlet, blind to the force's jumps at the cone boundary",
+	 start_common, step_verlet_plain},
+	{"paper", "the paper's scheme: x += a_sum dt^2 / 2 (period sqrt(2) too long)", start_common,
+	 step_paper},
+};
+
+size_t plenum_integrator_count(void)
+{
+	return sizeof integrators / sizeof integrators[0];
+}
+
+const plenum_integrator *plenum_integrator_at(size_t i)
+{
+	return i < plenum_integrator_count() ? &integrators[i] : NULL;
+}
+
+const plenum_integrator *plenum_integrator_find(const char *name)
+{
+	for (size_t i = 0; name && i < plenum_integrator_count(); i++)
+		if (!strcmp(integrators[i].name, name))
+			return &integrators[i];
+	return NULL;
+}
+
+/* ---- the driver ---- */
+
+struct plenum_sim {
+	const plenum_model *model;
+	const plenum_integrator *integ;
+	double dt;
+	plenum_state state;
+	plenum_event_fn ev;
+	void *payload;
+};
+
+int plenum_sim_new(plenum_sim **out, const plenum_model *m, const char *integrator, double dt)
+{
+	*out = NULL;
+	if (!integrator)
+		integrator = plenum_model_kind_integrator(plenum_model_get_kind(m));
+	const plenum_integrator *in = plenum_integrator_find(integrator);
+	if (!in) {
+		plenum_buf names = PLENUM_BUF_INIT;
+		for (size_t i = 0; i < plenum_integrator_count(); i++)
+			plenum_buf_printf(&names, "%s%s", i ? ", " : "", integrators[i].name);
+		int rc = plenum_error(PLENUM_EINPUT, "unknown integrator '%s' (expected one of %s)",
+		                      integrator, names.data ? names.data : "");
+		plenum_buf_free(&names);
+		return rc;
+	}
+	if (dt == 0.0)
+		dt = plenum_model_kind_dt(plenum_model_get_kind(m));
+	if (!isfinite(dt) || dt <= 0.0 || dt > 1.0)
+		return plenum_error(PLENUM_EINPUT, "time step %g s must be positive and at most 1 s", dt);
+	plenum_sim *s = calloc(1, sizeof *s);
+	if (!s)
+		return plenum_error(PLENUM_ENOMEM, "out of memory");
+	s->model = m;
+	s->integ = in;
+	s->dt = dt;
+	plenum_sim_set_state(s, 0.0, 0.0, 0.0, 0.0);
+	*out = s;
+	return 0;
+}
+
+void plenum_sim_free(plenum_sim *s)
+{
+	free(s);
+}
+
+void plenum_sim_set_state(plenum_sim *s, double x, double y, double vx, double vy)
+{
+	memset(&s->state, 0, sizeof s->state);
+	s->state.x = x;
+	s->state.y = y;
+	s->state.vx = vx;
+	s->state.vy = vy;
+	s->integ->start(&s->state, s->model);
+}
+
+const plenum_state *plenum_sim_state(const plenum_sim *s)
+{
+	return &s->state;
+}
+
+double plenum_sim_dt(const plenum_sim *s)
+{
+	return s->dt;
+}
+
+void plenum_sim_set_events(plenum_sim *s, plenum_event_fn fn, void *payload)
+{
+	s->ev = fn;
+	s->payload = payload;
+}
+
+static int finite_state(const plenum_state *s)
+{
+	return isfinite(s->x) && isfinite(s->y) && isfinite(s->vx) && isfinite(s->vy);
+}
+
+int plenum_sim_run(plenum_sim *s, double duration, double sample, plenum_observer_fn obs,
+                   void *payload, plenum_stop *why)
+{
+	*why = PLENUM_STOP_DONE;
+	if (!isfinite(duration) || duration < 0.0 || duration / s->dt > 1e13)
+		return plenum_error(PLENUM_EINPUT, "duration %g s must be finite, non-negative and at "
+		                                   "most 1e13 steps", duration);
+	if (!isfinite(sample) || sample < 0.0)
+		return plenum_error(PLENUM_EINPUT, "sample interval %g s must be finite and positive",
+		                    sample);
+	long long steps = llround(duration / s->dt);
+	long long every = llround(sample / s->dt);
+	if (every < 1)
+		every = 1;
+	const plenum_model *m = s->model;
+	double t0 = s->state.t;
+	if (obs && obs(&s->state, plenum_model_energy(m, s->state.x, s->state.y, s->state.vx,
+	                                              s->state.vy), payload)) {
+		*why = PLENUM_STOP_OBSERVER;
+		return 0;
+	}
+	for (long long k = 1; k <= steps; k++) {
+		s->integ->step(&s->state, m, s->dt, s->ev, s->payload);
+		s->state.t = t0 + (double)k * s->dt;
+		if (k % every && k != steps)
+			continue;
+		if (!finite_state(&s->state)) {
+			*why = PLENUM_STOP_DIVERGED;
+			return 0;
+		}
+		if (k % every == 0 && obs &&
+		    obs(&s->state, plenum_model_energy(m, s->state.x, s->state.y, s->state.vx,
+		                                       s->state.vy), payload)) {
+			*why = PLENUM_STOP_OBSERVER;
+			return 0;
+		}
+	}
+	return 0;
+}
+
+/* ---- trajectories ---- */
+
+void plenum_trajectory_free(plenum_trajectory *t)
+{
+	free(t->t);
+	free(t->x);
+	free(t->y);
+	free(t->vx);
+	free(t->vy);
+	free(t->energy);
+	memset(t, 0, sizeof *t);
+}
+
+double plenum_trajectory_r(const plenum_trajectory *t, size_t i)
+{
+	return hypot(t->x[i], t->y[i]);
+}
+
+void plenum_events_free(plenum_events *e)
+{
+	free(e->items);
+	memset(e, 0, sizeof *e);
+}
+
+static int grow(double **p, size_t cap)
+{
+	double *q = realloc(*p, cap * sizeof *q);
+	if (!q)
+		return -1;
+	*p = q;
+	return 0;
+}
+
+typedef struct {
+	plenum_trajectory *traj;
+	plenum_events *events;
+	const plenum_run_options *o;
+	int failed;
+} run_ctx;
+
+static int run_observe(const plenum_state *s, double energy, void *payload)
+{
+	run_ctx *c = payload;
+	plenum_trajectory *t = c->traj;
+	if (t) {
+		if (t->n == t->cap) {
+			size_t cap = t->cap ? t->cap * 2 : 1024;
+			if (grow(&t->t, cap) || grow(&t->x, cap) || grow(&t->y, cap) || grow(&t->vx, cap) ||
+			    grow(&t->vy, cap) || grow(&t->energy, cap)) {
+				c->failed = 1;
+				return 1;
+			}
+			t->cap = cap;
+		}
+		t->t[t->n] = s->t;
+		t->x[t->n] = s->x;
+		t->y[t->n] = s->y;
+		t->vx[t->n] = s->vx;
+		t->vy[t->n] = s->vy;
+		t->energy[t->n] = energy;
+		t->n++;
+	}
+	if (c->o->observer)
+		return c->o->observer(s, energy, c->o->payload);
+	return 0;
+}
+
+static void run_event(const plenum_event *e, void *payload)
+{
+	run_ctx *c = payload;
+	plenum_events *ev = c->events;
+	if (c->failed)
+		return;
+	if (ev->n == ev->cap) {
+		size_t cap = ev->cap ? ev->cap * 2 : 64;
+		plenum_event *q = realloc(ev->items, cap * sizeof *q);
+		if (!q) {
+			c->failed = 1;
+			return;
+		}
+		ev->items = q;
+		ev->cap = cap;
+	}
+	ev->items[ev->n++] = *e;
+}
+
+int plenum_run(plenum_trajectory *traj, plenum_events *events, const plenum_model *m,
+               const plenum_run_options *opts, plenum_stop *why)
+{
+	plenum_run_options o = PLENUM_RUN_OPTIONS_INIT;
+	plenum_sim *s = NULL;
+	int rc;
+	if (opts)
+		o = *opts;
+	if (traj) {
+		plenum_trajectory_free(traj);
+	}
+	if (events)
+		plenum_events_free(events);
+	*why = PLENUM_STOP_DONE;
+	if (!isfinite(o.x0) || !isfinite(o.y0) || !isfinite(o.vx0) || !isfinite(o.vy0))
+		return plenum_error(PLENUM_EINPUT, "start position and velocity must be finite");
+	rc = plenum_sim_new(&s, m, o.integrator, o.dt);
+	if (rc < 0)
+		goto done;
+	double sample = o.sample;
+	if (sample == 0.0)
+		sample = fmax(plenum_sim_dt(s), 0.01);
+	run_ctx c = {traj, events, &o, 0};
+	plenum_sim_set_state(s, o.x0, o.y0, o.vx0, o.vy0);
+	if (events)
+		plenum_sim_set_events(s, run_event, &c);
+	rc = plenum_sim_run(s, o.duration, sample, run_observe, &c, why);
+	if (rc == 0 && c.failed)
+		rc = plenum_error(PLENUM_ENOMEM, "out of memory");
+	if (rc == 0 && *why == PLENUM_STOP_OBSERVER && !o.observer)
+		*why = PLENUM_STOP_DONE;
+done:
+	plenum_sim_free(s);
+	return rc;
+}
+
+double plenum_trajectory_divergence(const plenum_trajectory *a, const plenum_trajectory *b,
+                                    double distance)
+{
+	size_t n = a->n < b->n ? a->n : b->n;
+	for (size_t i = 0; i < n; i++)
+		if (hypot(a->x[i] - b->x[i], a->y[i] - b->y[i]) > distance)
+			return a->t[i];
+	return -1.0;
+}
