@@ -15,6 +15,7 @@
 
 #include "plenum/common.h"
 #include "plenum/units.h"
+#include "plenum/parallel.h"
 #include "plenum/drill.h"
 #include "plenum/design.h"
 #include "plenum/design_io.h"
@@ -25,6 +26,7 @@
 #include "plenum/gcode.h"
 #include "plenum/render.h"
 #include "plenum/track.h"
+#include "plenum/track_table.h"
 #include "plenum/model.h"
 #include "plenum/sim.h"
 #include "plenum/metrics.h"

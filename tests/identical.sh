@@ -5,8 +5,9 @@
 # PLENUM (default build/plenum, the work tree's), and compares the files
 # byte for byte: evaluate --json, simulate (tsv, txt, png), template (pdf,
 # svg, png), gcode in every dialect, convert (xml, tsv) and report (the PDF
-# and its --data tables).  Prints one line per file that differs and exits
-# 1 if any does; exits 0 saying how many files matched.
+# and its --data tables, for a design and for a tracked run).  Prints one
+# line per file that differs and exits 1 if any does; exits 0 saying how
+# many files matched.
 #
 #   sh tests/identical.sh 4f53b51          # main's tree against 4f53b51
 set -eu
@@ -53,7 +54,18 @@ outputs() {
 		"$p" report "$f" --duration 20s --long 100s --data "$o/$d.report" \
 			-o "$o/$d.report.pdf" 2> /dev/null
 	done
+	"$p" report --track "$tmp/track.csv" --data "$o/track.report" -o "$o/track.report.pdf" 2> /dev/null
+	"$p" report designs/small.xml --track "$tmp/track.csv" --duration 100s \
+		-o "$o/track-small.report.pdf" 2> /dev/null
 }
+# A tracked run as `plenum track` writes it, from a simulation (every 0.5 s,
+# 4 px per mm, every 37th frame missing), the same file for both.
+"$tmp/src/build/plenum" simulate designs/small.xml --start 30mm,20mm --duration 400s --sample 0.5s \
+	-o "$tmp/track-sim.csv" 2> /dev/null
+awk -F, 'NR == 1 { print "frame,t,x_px,y_px,r_px,x_mm,y_mm,r_mm,status"; next }
+	NR % 37 == 0 { printf "%d,%s,,,,,,,missing:no-blob\n", NR - 1, $1; next }
+	{ printf "%d,%s,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,ok\n", NR - 1, $1, $2 * 4000, $3 * 4000,
+	  $4 * 4000, $2 * 1000, $3 * 1000, $4 * 1000 }' "$tmp/track-sim.csv" > "$tmp/track.csv"
 echo "identical.sh: running $base's plenum" >&2
 outputs "$tmp/src/build/plenum" "$tmp/base"
 echo "identical.sh: running $head" >&2

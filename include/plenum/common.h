@@ -51,6 +51,7 @@ int plenum_buf_printf(plenum_buf *b, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)));
 void plenum_buf_free(plenum_buf *b);
 
+#define PLENUM_FILE_MAX ((size_t)256 << 20) /* bytes; larger inputs are refused */
 /* Reads a whole file (or standard input for "-") into out, refusing files
  * larger than max_bytes.  The caller frees out. */
 int plenum_read_file(plenum_buf *out, const char *path, size_t max_bytes);

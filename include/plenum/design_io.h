@@ -14,7 +14,6 @@ extern "C" {
 #endif
 
 #define PLENUM_DESIGN_NS "urn:plenum:design:1"
-#define PLENUM_FILE_MAX ((size_t)256 << 20) /* bytes; larger inputs are refused */
 
 typedef enum {
 	PLENUM_FORMAT_AUTO, /* from the file name's extension */

@@ -149,9 +149,6 @@ int plenum_evaluate_tolerances(plenum_tolerance_result *out, const plenum_design
 void plenum_eval_release_point(const plenum_region *reg, uint64_t seed, uint64_t stream,
                                unsigned k, double *x, double *y);
 
-/* The number of online cores (at least 1). */
-unsigned plenum_cpu_count(void);
-
 #ifdef __cplusplus
 }
 #endif

@@ -1,24 +1,16 @@
 /* src/score/evaluate.c: the chaotic coverage J (docs/objective.md): releases from
  * rest at seeded points of the array region, each simulated with a
  * Benettin shadow, scored by coverage weighted by chaos, averaged in a
- * fixed order.  Threads (pthreads) take releases from a shared counter;
+ * fixed order.  The pool of util/parallel.c hands out batches of releases;
  * every release is computed alone, so the thread count changes nothing. */
 #include <math.h>
-#include <pthread.h>
-#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 #include "score/evaluate_internal.h"
+#include "util/parallel_internal.h"
 #include "plenum/common.h"
 #include "plenum/metrics.h"
 #include "plenum/rng.h"
-
-unsigned plenum_cpu_count(void)
-{
-	long n = sysconf(_SC_NPROCESSORS_ONLN);
-	return n > 0 ? (unsigned)n : 1u;
-}
 
 void plenum_eval_release_point(const plenum_region *reg, uint64_t seed, uint64_t stream,
                                unsigned k, double *x, double *y)
@@ -70,33 +62,20 @@ typedef struct {
 	const plenum_eval_options *o;
 	plenum_eval_release *rel;
 	uint64_t *steps;
-	atomic_uint next;
-	atomic_int failed;
+	plenum_eval_scratch *sc;	/* one per worker */
 } job;
 
-static void *worker(void *arg)
+/* Task b: the releases of batch b, on the worker's own scratch. */
+static int run_batch(void *arg, size_t b, unsigned worker)
 {
 	job *j = arg;
-	plenum_eval_scratch sc;
-	plenum_eval_scratch_init(&sc);
-	unsigned nb = (j->o->releases + PLENUM_EVAL_BATCH - 1) / PLENUM_EVAL_BATCH;
-	for (;;) {
-		unsigned b = atomic_fetch_add(&j->next, 1u);
-		if (b >= nb || atomic_load(&j->failed))
-			break;
-		unsigned k = b * PLENUM_EVAL_BATCH;
-		unsigned count = j->o->releases - k < PLENUM_EVAL_BATCH ? j->o->releases - k
-		                                                        : PLENUM_EVAL_BATCH;
-		for (unsigned i = 0; i < count; i++)
-			plenum_eval_release_point(j->reg, j->o->seed, j->o->stream, k + i, &j->rel[k + i].x0,
-			                          &j->rel[k + i].y0);
-		if (plenum_eval_run_batch_(&j->rel[k], count, &j->steps[k], j->m, j->o, &sc) < 0) {
-			atomic_store(&j->failed, 1);
-			break;
-		}
-	}
-	plenum_eval_scratch_free(&sc);
-	return NULL;
+	unsigned k = (unsigned)b * PLENUM_EVAL_BATCH;
+	unsigned count = j->o->releases - k < PLENUM_EVAL_BATCH ? j->o->releases - k
+	                                                        : PLENUM_EVAL_BATCH;
+	for (unsigned i = 0; i < count; i++)
+		plenum_eval_release_point(j->reg, j->o->seed, j->o->stream, k + i, &j->rel[k + i].x0,
+		                          &j->rel[k + i].y0);
+	return plenum_eval_run_batch_(&j->rel[k], count, &j->steps[k], j->m, j->o, &j->sc[worker]);
 }
 
 /* J and its components at one setting, dp Pa above ambient (negative: the
@@ -107,7 +86,7 @@ static int evaluate_at(plenum_eval_result *out, plenum_eval_release *rel, const 
 	plenum_eval_options o = *opts;
 	plenum_model *m = NULL;
 	uint64_t *steps = NULL;
-	pthread_t *tids = NULL;
+	plenum_eval_scratch *scr = NULL;
 	int rc = 0;
 	plenum_model_options mo = PLENUM_MODEL_OPTIONS_INIT;
 	mo.kind = o.model;
@@ -121,40 +100,27 @@ static int evaluate_at(plenum_eval_result *out, plenum_eval_release *rel, const 
 		rc = plenum_error(PLENUM_ENOMEM, "out of memory");
 		goto done;
 	}
-	unsigned nt = o.threads ? o.threads : plenum_cpu_count();
 	unsigned batches = (o.releases + PLENUM_EVAL_BATCH - 1) / PLENUM_EVAL_BATCH;
-	if (nt > batches)
-		nt = batches;
-	if (nt > 256)
-		nt = 256;
+	unsigned nt = plenum_parallel_workers_(batches, o.threads);
+	scr = calloc(nt, sizeof *scr);
+	if (!scr) {
+		rc = plenum_error(PLENUM_ENOMEM, "out of memory");
+		goto done;
+	}
+	for (unsigned w = 0; w < nt; w++)
+		plenum_eval_scratch_init(&scr[w]);
 	job j;
 	j.m = m;
 	j.reg = &d->region;
 	j.o = &o;
 	j.rel = rel;
 	j.steps = steps;
-	atomic_init(&j.next, 0u);
-	atomic_init(&j.failed, 0);
-	if (nt <= 1) {
-		worker(&j);
-	} else {
-		tids = calloc(nt, sizeof *tids);
-		if (!tids) {
-			rc = plenum_error(PLENUM_ENOMEM, "out of memory");
-			goto done;
-		}
-		unsigned started = 0;
-		for (; started < nt - 1; started++)
-			if (pthread_create(&tids[started], NULL, worker, &j))
-				break;
-		worker(&j);
-		for (unsigned i = 0; i < started; i++)
-			pthread_join(tids[i], NULL);
-	}
-	if (atomic_load(&j.failed)) {
-		rc = plenum_error(PLENUM_ENOMEM, "out of memory");
+	j.sc = scr;
+	rc = plenum_parallel_for_(batches, nt, run_batch, &j);
+	for (unsigned w = 0; w < nt; w++)
+		plenum_eval_scratch_free(&scr[w]);
+	if (rc < 0)
 		goto done;
-	}
 	/* The reduction, in release order. */
 	double sj = 0, sc = 0, se = 0, sl = 0, sk = 0, nch = 0, nfree = 0;
 	uint64_t st = 0;
@@ -184,7 +150,7 @@ static int evaluate_at(plenum_eval_result *out, plenum_eval_release *rel, const 
 	out->stream = o.stream;
 	out->steps = st;
 done:
-	free(tids);
+	free(scr);
 	free(steps);
 	plenum_model_free(m);
 	return rc;
