@@ -6,7 +6,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "score/evaluate_internal.h"
+#include "score/schedule.h"
 #include "util/parallel_internal.h"
 #include "plenum/common.h"
 #include "plenum/metrics.h"
@@ -34,26 +34,6 @@ void plenum_eval_release_point(const plenum_region *reg, uint64_t seed, uint64_t
 		*x = (u - 0.5) * reg->width;
 		*y = (v - 0.5) * reg->height;
 	}
-}
-
-/* The chaos weight of a release (docs/objective.md). */
-double plenum_eval_chaos_weight_(double lyapunov, double zero_one)
-{
-	(void)zero_one;
-	double w = (lyapunov - PLENUM_J_LAMBDA_LO) / (PLENUM_J_LAMBDA_HI - PLENUM_J_LAMBDA_LO);
-	return w < 0.0 ? 0.0 : (w > 1.0 ? 1.0 : w);
-}
-
-int plenum_eval_chaotic_(double lyapunov, double zero_one)
-{
-	return lyapunov > PLENUM_J_LAMBDA_CHAOS && zero_one > PLENUM_J_K_CHAOS;
-}
-
-void plenum_eval_finish_release_(plenum_eval_release *r)
-{
-	r->chaos = plenum_eval_chaos_weight_(r->lyapunov, r->zero_one);
-	r->chaotic = plenum_eval_chaotic_(r->lyapunov, r->zero_one);
-	r->score = r->free_swing ? 0.0 : r->coverage * r->chaos;
 }
 
 typedef struct {

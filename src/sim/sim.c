@@ -109,7 +109,7 @@ static inline double boundary(const plenum_model *m, size_t j, const plenum_stat
  * with g exactly 0 is the root: it ends the iteration), then a probe either
  * side of its answer; should that not close the bracket, regula falsi with
  * the Illinois modification finishes.  The batched lanes repeat these
- * operations in this order (src/sim_fast.c, vcross). */
+ * operations in this order (src/sim/lanes.c, vcross). */
 static double crossing_time(const plenum_model *m, size_t j, const plenum_state *s, double ax,
                             double ay, double h, int in0, double g0, double g1)
 {
@@ -203,7 +203,7 @@ typedef struct {
 
 /* Integrates one piece of length h: splits it near an apex, else steps to
  * each boundary crossing in turn.  The batched lanes repeat its common case
- * (one crossing, no apex) operation for operation (src/sim_fast.c, vcross):
+ * (one crossing, no apex) operation for operation (src/sim/lanes.c, vcross):
  * a change here must be made there too, and tests/unit/test_evaluate.c
  * compares the two release by release. */
 static void piece(resolver *r, plenum_state *s, double h, int depth, const plenum_step_end_ *e)

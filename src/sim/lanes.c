@@ -1,18 +1,18 @@
-/* src/score/sim_fast.c: the objective's workload, releases with their Benettin
- * shadows, integrated four trajectories at a time in SIMD lanes (AVX2 where
- * the processor has it) through the per-cell candidate lists, or for
- * reference through the plain scalar loop over all holes.  Every lane does
- * the scalar step's operations in the scalar step's order; a step that
- * crosses one cone boundary away from any apex is located in the lanes
- * with the scalar resolver's operations, and any other step that crosses a
- * boundary or nears an apex is redone by the resolver itself, so all paths
- * give bit-identical trajectories. */
+/* src/sim/lanes.c: eight trajectories stepped together, a schedule's
+ * chunk at a time: in two groups of four SIMD lanes (AVX2 where the
+ * processor has it) through the per-cell candidate lists, or for reference
+ * through the plain scalar loop over all holes.  Every lane does the
+ * scalar step's operations in the scalar step's order; a step that crosses
+ * one cone boundary away from any apex is located in the lanes with the
+ * scalar resolver's operations, and any other step that crosses a boundary
+ * or nears an apex is redone by the resolver itself, so all paths give
+ * bit-identical trajectories. */
 #include <math.h>
 #include <pthread.h>
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
-#include "score/evaluate_internal.h"
+#include "sim/lanes.h"
 #include "sim/sim_internal.h"
 #include "plenum/common.h"
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
@@ -20,86 +20,9 @@
 #define HAVE_AVX2_PATH 1
 #endif
 
-#define LANES 4                        /* one AVX2 vector of doubles */
-_Static_assert(PLENUM_EVAL_BATCH <= 8, "plenum_coverage_add_n_ takes at most 8 points");
-#define ALL_LANES (2 * PLENUM_EVAL_BATCH) /* a release and its shadow each */
-
-void plenum_eval_scratch_init(plenum_eval_scratch *sc)
-{
-	memset(sc, 0, sizeof *sc);
-}
-
-void plenum_eval_scratch_free(plenum_eval_scratch *sc)
-{
-	plenum_zero_one_table_free_(&sc->zot);
-	for (int i = 0; i < PLENUM_EVAL_BATCH; i++) {
-		plenum_coverage_free(&sc->cov[i]);
-		free(sc->phi[i]);
-	}
-	memset(sc, 0, sizeof *sc);
-}
-
-/* ---- a batch's schedule ---- */
-
-/* A batch of releases in its lanes, and the samples it takes between
- * chunks of steps: the coverage grid's point every PLENUM_J_SAMPLE, the 0-1
- * test's every PLENUM_J_SAMPLE_01, a Benettin renormalisation every
- * PLENUM_J_RENORM.  The next step count at which each falls is kept as a
- * running multiple (a division per chunk costs as much as a step). */
-typedef struct {
-	plenum_state *st;
-	int *acted;
-	plenum_eval_scratch *sc;
-	plenum_lyapunov *ly;
-	size_t *k01;
-	const plenum_model *m;
-	const plenum_integrator *integ;
-	double dt;
-	long long n, every_cov, every_01, every_renorm;
-	long long at_cov, at_01, at_renorm;
-} batch_plan;
-
-/* The step count at which the chunk from k ends. */
-static long long plan_next(const batch_plan *p)
-{
-	long long next = p->at_cov < p->at_01 ? p->at_cov : p->at_01;
-	next = p->at_renorm < next ? p->at_renorm : next;
-	return p->n < next ? p->n : next;
-}
-
-/* Does the chunk ending at k need whole states (a sample beyond the
- * releases' positions)? */
-static int plan_whole(const batch_plan *p, long long k)
-{
-	return k == p->at_renorm;
-}
-
-/* The samples due at step count k, taken from the lanes' states. */
-static void plan_sample(batch_plan *p, long long k)
-{
-	int cov = k == p->at_cov, s01 = k == p->at_01, renorm = k == p->at_renorm;
-	p->at_cov += cov ? p->every_cov : 0;
-	p->at_01 += s01 ? p->every_01 : 0;
-	p->at_renorm += renorm ? p->every_renorm : 0;
-	if (cov) {
-		double x[PLENUM_EVAL_BATCH], y[PLENUM_EVAL_BATCH];
-		for (unsigned r = 0; r < PLENUM_EVAL_BATCH; r++) {
-			x[r] = p->st[2 * r].x;
-			y[r] = p->st[2 * r].y;
-		}
-		plenum_coverage_add_n_(p->sc->cov, x, y, PLENUM_EVAL_BATCH);
-	}
-	for (unsigned r = 0; r < PLENUM_EVAL_BATCH; r++) {
-		plenum_state *a = &p->st[2 * r], *b = &p->st[2 * r + 1];
-		if (s01)
-			p->sc->phi[r][p->k01[r]++] = a->x;
-		if (renorm)
-			plenum_lyapunov_renormalise(&p->ly[r], p->m, p->integ, a, b,
-			                            (double)p->every_renorm * p->dt);
-	}
-}
-
-/* ---- the lanes ---- */
+#define LANES 4                   /* one AVX2 vector of doubles */
+#define ALL_LANES PLENUM_LANES    /* two groups */
+_Static_assert(PLENUM_LANES == 2 * LANES, "the lanes are two AVX2 groups");
 
 /* n plain steps of every lane, one lane after another. */
 static void steps_scalar(plenum_state *st, const plenum_model *m, double h, long long n,
@@ -719,33 +642,32 @@ __attribute__((target("avx2"))) static void vconst_init(vconst *c, const plenum_
 	c->step = h;
 }
 
-/* The whole batch of plan p in the lanes, which stay in registers from one
- * chunk to the next: after a chunk the releases' positions go to the
- * states for the samplers, the whole states only when a renormalisation
- * needs them (and come back after it).  The same states as steps_lanes
- * gives chunk by chunk. */
-__attribute__((target("avx2"))) static void batch_avx2(batch_plan *p)
+/* The n steps of schedule s in the lanes, which stay in registers from one
+ * chunk to the next: after a chunk the positions go to the states for the
+ * schedule's samplers, the whole states only when the schedule asks for
+ * them (and come back after it).  The same states as steps_lanes gives
+ * chunk by chunk. */
+__attribute__((target("avx2"))) static void run_avx2(plenum_state *st, int *acted,
+                                                     const plenum_model *m, double h, long long n,
+                                                     const plenum_lane_schedule_ *s)
 {
-	const plenum_model *m = p->m;
-	plenum_state *st = p->st;
-	double h = p->dt;
 	vconst c;
 	vconst_init(&c, m, h);
 	vgroup a, b;
-	vload(&a, st, p->acted);
-	vload(&b, st + LANES, p->acted + LANES);
-	for (long long k = 0; k < p->n;) {
-		long long next = plan_next(p);
+	vload(&a, st, acted);
+	vload(&b, st + LANES, acted + LANES);
+	for (long long k = 0; k < n;) {
+		long long next = s->next(s->ctx);
 		for (long long j = k; j < next; j++)
 			vstep2(&a, &b, &c, m);
 		double elapsed = (double)(next - k) * h;
 		k = next;
 		for (int l = 0; l < ALL_LANES; l++)
 			st[l].t += elapsed;
-		int whole = plan_whole(p, k);
+		int whole = s->whole(s->ctx, k);
 		if (whole) {
-			vstore(&a, st, p->acted);
-			vstore(&b, st + LANES, p->acted + LANES);
+			vstore(&a, st, acted);
+			vstore(&b, st + LANES, acted + LANES);
 		} else {
 			double xy[4][LANES];
 			_mm256_storeu_pd(xy[0], a.x);
@@ -759,14 +681,14 @@ __attribute__((target("avx2"))) static void batch_avx2(batch_plan *p)
 				st[LANES + l].y = xy[3][l];
 			}
 		}
-		plan_sample(p, k);
+		s->sample(s->ctx, k);
 		if (whole) {
-			vload(&a, st, p->acted);
-			vload(&b, st + LANES, p->acted + LANES);
+			vload(&a, st, acted);
+			vload(&b, st + LANES, acted + LANES);
 		}
 	}
-	vstore(&a, st, p->acted);
-	vstore(&b, st + LANES, p->acted + LANES);
+	vstore(&a, st, acted);
+	vstore(&b, st + LANES, acted + LANES);
 }
 
 static int avx2_present;
@@ -802,86 +724,31 @@ static void steps_lanes(plenum_state *st, const plenum_model *m, const plenum_in
 	steps_scalar(st, m, h, n, reference, acted);
 }
 
-/* ---- a batch of releases ---- */
-
-static long long steps_of(double t, double dt)
+int plenum_lanes_avx2_(const plenum_model *m, int reference)
 {
-	long long k = llround(t / dt);
-	return k < 1 ? 1 : k;
+#ifdef HAVE_AVX2_PATH
+	return m->kind == PLENUM_MODEL_PHYSICAL && !reference && m->gamma == 0.0 && have_avx2();
+#else
+	(void)m;
+	(void)reference;
+	return 0;
+#endif
 }
 
-int plenum_eval_run_batch_(plenum_eval_release *rel, unsigned count, uint64_t *steps,
-                           const plenum_model *m, const plenum_eval_options *o,
-                           plenum_eval_scratch *sc)
+void plenum_lanes_run_(plenum_state *st, int *acted, const plenum_model *m,
+                       const plenum_integrator *integ, double h, long long n, int reference,
+                       const plenum_lane_schedule_ *s)
 {
-	const plenum_integrator *integ =
-		plenum_integrator_find(plenum_model_kind_integrator(m->kind));
-	double dt = o->dt;
-	long long n = llround(o->duration / dt);
-	long long every_cov = steps_of(PLENUM_J_SAMPLE, dt);
-	long long every_01 = steps_of(PLENUM_J_SAMPLE_01, dt);
-	long long every_renorm = steps_of(PLENUM_J_RENORM, dt);
-	size_t nphi = (size_t)(n / every_01) + 1;
-	plenum_state st[ALL_LANES];
-	plenum_lyapunov ly[PLENUM_EVAL_BATCH];
-	int acted[ALL_LANES];
-	size_t k01[PLENUM_EVAL_BATCH];
-	memset(st, 0, sizeof st);
-	for (unsigned r = 0; r < PLENUM_EVAL_BATCH; r++) {
-		/* A batch short of releases repeats its first in the idle lanes. */
-		const plenum_eval_release *src = &rel[r < count ? r : 0];
-		if (nphi > sc->phicap[r]) {
-			double *p = realloc(sc->phi[r], nphi * sizeof *p);
-			if (!p)
-				return plenum_error(PLENUM_ENOMEM, "out of memory");
-			sc->phi[r] = p;
-			sc->phicap[r] = nphi;
-		}
-		plenum_state *a = &st[2 * r], *b = &st[2 * r + 1];
-		a->x = src->x0;
-		a->y = src->y0;
-		integ->start(a, m);
-		double e = plenum_model_energy(m, a->x, a->y, 0.0, 0.0);
-		rel[r < count ? r : 0].reach = plenum_model_reach(m, e);
-		int rc = plenum_coverage_reset(&sc->cov[r], plenum_model_reach(m, e) +
-		                                                0.5 * m->rc * PLENUM_J_CELL,
-		                               m->rc * PLENUM_J_CELL);
-		if (rc < 0)
-			return rc;
-		plenum_lyapunov_start(&ly[r], PLENUM_J_D0, m, integ, a, b);
-		acted[2 * r] = a->sig != 0;
-		acted[2 * r + 1] = b->sig != 0;
-		k01[r] = 0;
-		plenum_coverage_add(&sc->cov[r], a->x, a->y);
-	}
-	batch_plan plan = {st,       acted,     sc,           ly,       k01,      m,
-	                   integ,    dt,        n,            every_cov, every_01, every_renorm,
-	                   every_cov, every_01, every_renorm};
 #ifdef HAVE_AVX2_PATH
-	if (m->kind == PLENUM_MODEL_PHYSICAL && !o->reference && m->gamma == 0.0 && have_avx2())
-		batch_avx2(&plan);
-	else
+	if (plenum_lanes_avx2_(m, reference)) {
+		run_avx2(st, acted, m, h, n, s);
+		return;
+	}
 #endif
-		for (long long k = 0; k < n;) {
-			long long next = plan_next(&plan);
-			steps_lanes(st, m, integ, dt, next - k, o->reference, acted);
-			k = next;
-			plan_sample(&plan, k);
-		}
-	if (k01[0] >= 20) {
-		int rc = plenum_zero_one_table_build_(&sc->zot, k01[0], 0);
-		if (rc < 0)
-			return rc;
+	for (long long k = 0; k < n;) {
+		long long next = s->next(s->ctx);
+		steps_lanes(st, m, integ, h, next - k, reference, acted);
+		k = next;
+		s->sample(s->ctx, k);
 	}
-	for (unsigned r = 0; r < count; r++) {
-		plenum_eval_release *x = &rel[r];
-		x->coverage = plenum_coverage_fraction(&sc->cov[r]);
-		x->entropy = plenum_coverage_entropy(&sc->cov[r]);
-		x->lyapunov = plenum_lyapunov_exponent(&ly[r]);
-		x->zero_one = plenum_zero_one_test_with_(sc->phi[r], k01[r], &sc->zot);
-		x->free_swing = !acted[2 * r];
-		plenum_eval_finish_release_(x);
-		steps[r] = 2u * (uint64_t)n;
-	}
-	return 0;
 }

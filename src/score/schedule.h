@@ -1,7 +1,8 @@
-/* src/score/evaluate_internal.h: the constants of J (docs/objective.md explains
- * each) and the per-release runner, private to the library. */
-#ifndef PLENUM_EVALUATE_INTERNAL_H
-#define PLENUM_EVALUATE_INTERNAL_H
+/* src/score/schedule.h: the constants of J (docs/objective.md explains
+ * each), a batch of releases and the score of one (src/score/schedule.c),
+ * private to the library. */
+#ifndef PLENUM_SCHEDULE_H
+#define PLENUM_SCHEDULE_H
 
 #include "score/metrics_internal.h"
 #include "plenum/evaluate.h"
