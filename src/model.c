@@ -536,6 +536,35 @@ void plenum_model_accel(const plenum_model *m, double x, double y, double vx, do
 	*ay -= m->gamma * vy;
 }
 
+void plenum_model_power(const plenum_model *m, double x, double y, double vx, double vy,
+                        double *jets, double *damping)
+{
+	/* The jets' sum as the integrators form it: the same holes of the
+	 * cell's list in the same order (plenum_model_accel_grid and
+	 * plenum_model_accel_driven_). */
+	double sx = 0.0, sy = 0.0;
+	uint32_t cnt;
+	const uint32_t *list = plenum_model_cell(m, x, y, &cnt);
+	for (uint32_t i = 0; i < cnt; i++) {
+		double fx, fy;
+		if (m->kind == PLENUM_MODEL_DRIVEN)
+			plenum_model_jet_driven_(m, list[i], x, y, &sx, &sy);
+		else if (plenum_model_jet(m, list[i], x, y, &fx, &fy)) {
+			sx += fx;
+			sy += fy;
+		}
+	}
+	/* + 0.0: a jet of no force makes -0 against a negative velocity. */
+	*jets = m->mass * (sx * vx + sy * vy) + 0.0;
+	*damping = m->mass * m->gamma * (vx * vx + vy * vy);
+}
+
+double plenum_model_pendulum_energy(const plenum_model *m, double x, double y, double vx,
+                                    double vy)
+{
+	return 0.5 * m->mass * (vx * vx + vy * vy) + 0.5 * m->mass * m->w2 * (x * x + y * y);
+}
+
 /* The driven jet's profile without the lean, integrated from rho out to its
  * support's edge (Simpson's rule on 64 intervals): the hill whose slope it
  * is.  The lean makes the field not conservative, so the driven model's

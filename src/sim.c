@@ -587,6 +587,8 @@ void plenum_trajectory_free(plenum_trajectory *t)
 	free(t->vx);
 	free(t->vy);
 	free(t->energy);
+	free(t->p_jets);
+	free(t->p_damping);
 	memset(t, 0, sizeof *t);
 }
 
@@ -613,6 +615,7 @@ static int grow(double **p, size_t cap)
 typedef struct {
 	plenum_trajectory *traj;
 	plenum_events *events;
+	const plenum_model *m;
 	const plenum_run_options *o;
 	int failed;
 } run_ctx;
@@ -625,7 +628,8 @@ static int run_observe(const plenum_state *s, double energy, void *payload)
 		if (t->n == t->cap) {
 			size_t cap = t->cap ? t->cap * 2 : 1024;
 			if (grow(&t->t, cap) || grow(&t->x, cap) || grow(&t->y, cap) || grow(&t->vx, cap) ||
-			    grow(&t->vy, cap) || grow(&t->energy, cap)) {
+			    grow(&t->vy, cap) || grow(&t->energy, cap) || grow(&t->p_jets, cap) ||
+			    grow(&t->p_damping, cap)) {
 				c->failed = 1;
 				return 1;
 			}
@@ -637,6 +641,8 @@ static int run_observe(const plenum_state *s, double energy, void *payload)
 		t->vx[t->n] = s->vx;
 		t->vy[t->n] = s->vy;
 		t->energy[t->n] = energy;
+		plenum_model_power(c->m, s->x, s->y, s->vx, s->vy, &t->p_jets[t->n],
+		                   &t->p_damping[t->n]);
 		t->n++;
 	}
 	if (c->o->observer)
@@ -685,7 +691,7 @@ int plenum_run(plenum_trajectory *traj, plenum_events *events, const plenum_mode
 	double sample = o.sample;
 	if (sample == 0.0)
 		sample = fmax(plenum_sim_dt(s), 0.01);
-	run_ctx c = {traj, events, &o, 0};
+	run_ctx c = {traj, events, m, &o, 0};
 	plenum_sim_set_state(s, o.x0, o.y0, o.vx0, o.vy0);
 	if (events)
 		plenum_sim_set_events(s, run_event, &c);

@@ -130,6 +130,23 @@ double plenum_model_damping_rate(const plenum_model *m);  /* 1/s, omega / Q or 0
  * covers the tip, and damping.  At a hole's centre that hole's force is zero. */
 void plenum_model_accel(const plenum_model *m, double x, double y, double vx, double vy,
                         double *ax, double *ay);
+/* The power (W) of the forces on the tip at (x, y) moving with (vx, vy),
+ * as plenum_model_accel applies them, times the model's mass: *jets, the
+ * jets' push dotted with the velocity (of either sign); *damping, what the
+ * linear damping takes out, m (omega / Q) |v|^2 (>= 0).  Each is exactly 0
+ * with the air off (no pressure above ambient, or no holes) or with no
+ * damping.  Their difference is the rate of change of the pendulum's own
+ * energy, plenum_model_pendulum_energy.  plenum_model_energy also counts
+ * the jets' potential, so for the conservative models (physical, paper) it
+ * changes at -*damping alone, and for driven at *jets less the part its
+ * hills store, less *damping. */
+void plenum_model_power(const plenum_model *m, double x, double y, double vx, double vy,
+                        double *jets, double *damping);
+/* The pendulum's own energy (J): kinetic plus the restoring (gravity's)
+ * k |r|^2 / 2, without the jets' potential: the energy the jets and the
+ * damping work on. */
+double plenum_model_pendulum_energy(const plenum_model *m, double x, double y, double vx,
+                                    double vy);
 /* Potential energy (J) at (x, y): k |r|^2 / 2 plus each jet's cone
  * potential. */
 double plenum_model_potential(const plenum_model *m, double x, double y);

@@ -9,7 +9,7 @@
  *     plenum_events ev = PLENUM_EVENTS_INIT;
  *     plenum_stop why;
  *     if (plenum_run(&tr, &ev, model, &ro, &why) < 0) ...
- *     ... tr.t[i], tr.x[i], tr.energy[i], ev.items[k].hole_id ...
+ *     ... tr.t[i], tr.x[i], tr.energy[i], tr.p_jets[i], ev.items[k].hole_id ...
  *     plenum_trajectory_free(&tr);
  *     plenum_events_free(&ev);
  */
@@ -109,9 +109,15 @@ typedef struct {
 	double *t;      /* s */
 	double *x, *y;  /* m */
 	double *vx, *vy; /* m/s */
-	double *energy; /* J */
+	double *energy; /* J, plenum_model_energy */
+	/* W, plenum_model_power: the jets' power on the tip, and the damping's
+	 * loss (>= 0); p_jets - p_damping is the rate of change of the
+	 * pendulum's own energy, plenum_model_pendulum_energy. */
+	double *p_jets, *p_damping;
 } plenum_trajectory;
-#define PLENUM_TRAJECTORY_INIT {0, 0, NULL, NULL, NULL, NULL, NULL, NULL}
+#define PLENUM_TRAJECTORY_INIT                                                                \
+	{.n = 0, .cap = 0, .t = NULL, .x = NULL, .y = NULL, .vx = NULL, .vy = NULL, .energy = NULL, \
+	 .p_jets = NULL, .p_damping = NULL}
 void plenum_trajectory_free(plenum_trajectory *t);
 /* Radial distance |r| (m) of sample i. */
 double plenum_trajectory_r(const plenum_trajectory *t, size_t i);

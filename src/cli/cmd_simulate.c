@@ -19,8 +19,15 @@ static void help(void)
 	       "                       [--format FMT] -o OUT\n\n"
 	       "Simulates the pendulum's tip over DESIGN and writes the trajectory to OUT, in\n"
 	       "the format of its extension (or --format):\n"
-	       "  .tsv, .csv  a header and columns t, x, y, r, vx, vy, energy in SI units\n"
-	       "              (s, m, m, m, m/s, m/s, J); with --compare also x2 ... energy2\n"
+	       "  .tsv, .csv  a header and columns t, x, y, r, vx, vy, energy, p_jets,\n"
+	       "              p_damping in SI units (s, m, m, m, m/s, m/s, J, W, W); with\n"
+	       "              --compare also x2 ... p_damping2.  energy counts the jets'\n"
+	       "              potential; p_jets is the jets' push on the tip dotted with\n"
+	       "              its velocity, p_damping what the damping takes out\n"
+	       "              (m omega/Q v^2, positive): p_jets is 0 with the air off,\n"
+	       "              p_damping with no damping.  p_jets - p_damping is the rate of\n"
+	       "              change of the pendulum's own energy, kinetic plus gravity's\n"
+	       "              (energy less the jets' potential)\n"
 	       "  .txt        the paper's output.txt: its parameter block, two blank lines,\n"
 	       "              a #x y hole (m) line and the holes (x, y, diameter in m),\n"
 	       "              two blank lines, then x y r\n"
@@ -77,24 +84,27 @@ static int write_data(const char *path, out_format f, const run *a, const run *b
 	plenum_buf buf = PLENUM_BUF_INIT;
 	const char *sep = f == OUT_CSV ? "," : "\t";
 	int rc = 0;
-	rc |= plenum_buf_printf(&buf, "t%sx%sy%sr%svx%svy%senergy", sep, sep, sep, sep, sep, sep);
+	rc |= plenum_buf_printf(&buf, "t%sx%sy%sr%svx%svy%senergy%sp_jets%sp_damping", sep, sep, sep,
+	                        sep, sep, sep, sep, sep);
 	if (b)
-		rc |= plenum_buf_printf(&buf, "%sx2%sy2%sr2%svx2%svy2%senergy2", sep, sep, sep, sep, sep,
-		                        sep);
+		rc |= plenum_buf_printf(&buf, "%sx2%sy2%sr2%svx2%svy2%senergy2%sp_jets2%sp_damping2", sep,
+		                        sep, sep, sep, sep, sep, sep, sep);
 	rc |= plenum_buf_puts(&buf, "\n");
 	size_t n = a->tr.n;
 	if (b && b->tr.n < n)
 		n = b->tr.n;
 	for (size_t i = 0; i < n && rc == 0; i++) {
 		const plenum_trajectory *t = &a->tr;
-		rc |= plenum_buf_printf(&buf, "%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g", t->t[i],
-		                        sep, t->x[i], sep, t->y[i], sep, plenum_trajectory_r(t, i), sep,
-		                        t->vx[i], sep, t->vy[i], sep, t->energy[i]);
+		rc |= plenum_buf_printf(&buf, "%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g",
+		                        t->t[i], sep, t->x[i], sep, t->y[i], sep,
+		                        plenum_trajectory_r(t, i), sep, t->vx[i], sep, t->vy[i], sep,
+		                        t->energy[i], sep, t->p_jets[i], sep, t->p_damping[i]);
 		if (b) {
 			t = &b->tr;
-			rc |= plenum_buf_printf(&buf, "%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g", sep,
-			                        t->x[i], sep, t->y[i], sep, plenum_trajectory_r(t, i), sep,
-			                        t->vx[i], sep, t->vy[i], sep, t->energy[i]);
+			rc |= plenum_buf_printf(&buf, "%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g",
+			                        sep, t->x[i], sep, t->y[i], sep, plenum_trajectory_r(t, i),
+			                        sep, t->vx[i], sep, t->vy[i], sep, t->energy[i], sep,
+			                        t->p_jets[i], sep, t->p_damping[i]);
 		}
 		rc |= plenum_buf_puts(&buf, "\n");
 	}

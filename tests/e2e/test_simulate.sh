@@ -20,7 +20,8 @@ end
 begin tsv-columns
 run simulate "$DEF" --start 20mm,-30mm --duration 2s --sample 10ms -o "$T/a.tsv"
 expect_status 0
-[ "$(head -n 1 "$T/a.tsv")" = "$(printf 't\tx\ty\tr\tvx\tvy\tenergy')" ] || fail "header: $(head -n 1 "$T/a.tsv")"
+[ "$(head -n 1 "$T/a.tsv")" = "$(printf 't\tx\ty\tr\tvx\tvy\tenergy\tp_jets\tp_damping')" ] ||
+	fail "header: $(head -n 1 "$T/a.tsv")"
 # 2 s in 10 ms samples, the start included: 201 rows and the header.
 [ "$(wc -l < "$T/a.tsv")" -eq 202 ] || fail "$(wc -l < "$T/a.tsv") lines, expected 202"
 # The first row is the start at rest; r is |(x, y)|; energy is conserved to 1e-4.
@@ -30,10 +31,30 @@ awk -F '\t' 'NR == 2 { if ($1 != 0 || $2 != 0.02 || $3 != -0.03 || $5 != 0 || $6
 	END { if ($1 != 2) exit 1 }' "$T/a.tsv" || fail "rows of a.tsv are wrong: $(sed -n 2,3p "$T/a.tsv")"
 end
 
+begin power-columns
+# Undamped, the damping takes nothing; the jets push where the tip meets them.
+awk -F '\t' 'NR > 1 { if ($9 != "0") exit 1; if ($8 != "0") j = 1 } END { exit !j }' "$T/a.tsv" ||
+	fail "undamped: p_damping not 0, or p_jets 0 throughout"
+# The air off: the jets put in exactly 0, and the damping takes m w/Q v^2
+# (m_eff 5 g, w^2 = k / m_eff with k = 6 g g / L), to the 1e-8 that the
+# printed 10 digits allow; over the run that is what the energy lost, to
+# the trapezoid rule's 1e-3.
+run simulate "$DEF" --start 20mm,-30mm --duration 20s --sample 1ms --pressure 0Pa --damping 30 -o "$T/off.tsv"
+expect_status 0
+awk -F '\t' 'NR == 2 { e0 = $7 } NR > 1 {
+		if ($8 != "0") { print "p_jets " $8 " at t = " $1; exit 1 }
+		w = sqrt(0.006 * 9.8 / 0.445 / 0.005); v2 = $5 * $5 + $6 * $6; want = 0.005 * w / 30 * v2
+		d = $9 - want; if (d < 0) d = -d; if (d > 1e-8 * want + 1e-18) { print "p_damping " $9 ", want " want; exit 1 }
+		if (NR > 2) lost += 0.5 * ($1 - t) * ($9 + p); t = $1; p = $9; e = $7 }
+	END { d = (e0 - e) - lost; if (d < 0) d = -d; if (!(lost > 0) || d > 1e-3 * lost) { print "lost " e0 - e ", damping " lost; exit 1 } }' \
+	"$T/off.tsv" || fail "the air off: the power columns are wrong"
+end
+
 begin csv-and-stdout
 run simulate "$DEF" --start 20mm,-30mm --duration 2s --sample 10ms -o "$T/a.csv"
 expect_status 0
-[ "$(head -n 1 "$T/a.csv")" = "t,x,y,r,vx,vy,energy" ] || fail "csv header: $(head -n 1 "$T/a.csv")"
+[ "$(head -n 1 "$T/a.csv")" = "t,x,y,r,vx,vy,energy,p_jets,p_damping" ] ||
+	fail "csv header: $(head -n 1 "$T/a.csv")"
 tr ',' '\t' < "$T/a.csv" | cmp -s - "$T/a.tsv" || fail "csv and tsv differ in more than the separator"
 run simulate "$DEF" --start 20mm,-30mm --duration 2s --sample 10ms -o -
 expect_status 0
@@ -113,7 +134,8 @@ expect_err "run 2 from (0.0200001, -0.0300000) m: entries into a cone"
 expect_err "cone-x (m)"
 t=$(sed -n 's/.*more than 1 cm at t = \([0-9.]*\) s.*/\1/p' "$T/err")
 [ -n "$t" ] && awk -v t="$t" 'BEGIN { exit !(t > 0 && t <= 60) }' || fail "divergence time '$t' not within 60 s"
-head -n 1 "$T/c.tsv" | grep -q "energy	x2	y2	r2	vx2	vy2	energy2" || fail "compare tsv lacks the second run's columns"
+head -n 1 "$T/c.tsv" | grep -q "energy	p_jets	p_damping	x2	y2	r2	vx2	vy2	energy2	p_jets2	p_damping2$" ||
+	fail "compare tsv lacks the second run's columns"
 run simulate "$DEF" --start 20mm,-30mm --compare 1e-7m,0m --duration 20s -o "$T/c.png"
 expect_status 0
 expect_file "$T/c.png"

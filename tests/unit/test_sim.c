@@ -449,6 +449,140 @@ static void test_calibration_round_trip(void)
 	}
 }
 
+/* The energy budget of one run: the trapezoid rule's integrals of the
+ * sampled p_jets and p_damping, and the change of the pendulum's own
+ * energy (kinetic plus gravity's) and of the energy column (which also
+ * counts the jets' potential) from the first sample to the last. */
+typedef struct {
+	double jets, damping; /* J, the integrals of p_jets and p_damping */
+	double own, energy;   /* J, the changes of the pendulum's energy and of energy */
+} budget;
+
+static int budget_of(budget *b, const char *path, plenum_model_kind kind, double q, double x0,
+                     double y0, double duration)
+{
+	plenum_design d;
+	memset(b, 0, sizeof *b);
+	if (load(&d, path))
+		return -1;
+	plenum_model *m = NULL;
+	plenum_model_options mo = PLENUM_MODEL_OPTIONS_INIT;
+	mo.kind = kind;
+	mo.damping_q = q;
+	CHECK_EQ_INT(plenum_model_new(&m, &d, &mo), 0);
+	plenum_run_options o = PLENUM_RUN_OPTIONS_INIT;
+	o.x0 = x0;
+	o.y0 = y0;
+	o.duration = duration;
+	o.sample = plenum_model_kind_dt(kind); /* every step */
+	plenum_trajectory t = PLENUM_TRAJECTORY_INIT;
+	plenum_stop why;
+	int rc = m ? plenum_run(&t, NULL, m, &o, &why) : -1;
+	CHECK_EQ_INT(rc, 0);
+	if (rc == 0 && t.n > 1) {
+		for (size_t i = 1; i < t.n; i++) {
+			double h = t.t[i] - t.t[i - 1];
+			b->jets += 0.5 * h * (t.p_jets[i - 1] + t.p_jets[i]);
+			b->damping += 0.5 * h * (t.p_damping[i - 1] + t.p_damping[i]);
+		}
+		size_t n = t.n - 1;
+		b->own = plenum_model_pendulum_energy(m, t.x[n], t.y[n], t.vx[n], t.vy[n]) -
+		         plenum_model_pendulum_energy(m, t.x[0], t.y[0], t.vx[0], t.vy[0]);
+		b->energy = t.energy[n] - t.energy[0];
+	}
+	plenum_trajectory_free(&t);
+	plenum_model_free(m);
+	plenum_design_free(&d);
+	return rc;
+}
+
+/* Over a run, the pendulum's own energy changes by the time integral of
+ * p_jets - p_damping: to 1e-3 of the damping's integral, sampled every 1 ms
+ * step.  The trapezoid rule is what limits it: the physical model's jet
+ * power jumps where the tip crosses a cone's rim, and each crossing costs up
+ * to half a step times the jump (measured 2.5e-4; sampled every 10 ms it
+ * is 1e-2), while the driven model's smooth push leaves 6e-6.  The
+ * physical model's jets are conservative, so its energy column, which
+ * counts their potential, changes by the damping's integral alone. */
+static void test_energy_budget(void)
+{
+	struct {
+		const char *path;
+		plenum_model_kind kind;
+		double q, x0, y0, duration;
+	} runs[] = {
+		{"designs/default.xml", PLENUM_MODEL_PHYSICAL, 30, 0.02, -0.03, 60},
+		{"designs/default.xml", PLENUM_MODEL_DRIVEN, 30, 0.02, -0.03, 60},
+		/* From rest beside the rest point, at the driven model's own Q. */
+		{"designs/default.xml", PLENUM_MODEL_DRIVEN, PLENUM_DRIVEN_Q, 5e-4, 3e-4, 120},
+	};
+	for (size_t k = 0; k < sizeof runs / sizeof runs[0]; k++) {
+		budget b;
+		if (budget_of(&b, runs[k].path, runs[k].kind, runs[k].q, runs[k].x0, runs[k].y0,
+		              runs[k].duration) < 0)
+			continue;
+		double miss = b.own - (b.jets - b.damping);
+		printf("#   %s Q %g: own energy %+.6e J, jets %+.6e J, damping %.6e J, miss %.2e\n",
+		       plenum_model_kind_to_string(runs[k].kind), runs[k].q, b.own, b.jets, b.damping,
+		       miss);
+		CHECK_MSG(b.damping > 0.0 && fabs(miss) <= 1e-3 * b.damping,
+		          "run %zu: own energy %.9e J, jets less damping %.9e J", k, b.own,
+		          b.jets - b.damping);
+		/* The jets did work: the budget is not the damping's alone. */
+		CHECK_MSG(fabs(b.jets) > 100.0 * fabs(miss), "run %zu: jets %.3e J", k, b.jets);
+		if (runs[k].kind == PLENUM_MODEL_PHYSICAL)
+			CHECK_MSG(fabs(b.energy + b.damping) <= 1e-4 * b.damping,
+			          "energy changed by %.9e J, the damping took %.9e J", b.energy, b.damping);
+	}
+}
+
+/* With the air off p_jets is 0 at every sample (not -0), and p_damping is
+ * m_eff (omega / Q) v^2; without damping it is 0. */
+static void test_power_columns(void)
+{
+	plenum_design d;
+	if (load(&d, "designs/default.xml"))
+		return;
+	for (int damped = 0; damped < 2; damped++) {
+		plenum_model *m = NULL;
+		plenum_model_options mo = PLENUM_MODEL_OPTIONS_INIT;
+		mo.pressure = damped ? 0.0 : -1.0;
+		mo.damping_q = damped ? 30.0 : 0.0;
+		CHECK_EQ_INT(plenum_model_new(&m, &d, &mo), 0);
+		if (!m)
+			break;
+		plenum_run_options o = PLENUM_RUN_OPTIONS_INIT;
+		o.x0 = 0.02;
+		o.y0 = -0.03;
+		o.duration = 10;
+		plenum_trajectory t = PLENUM_TRAJECTORY_INIT;
+		plenum_stop why;
+		CHECK_EQ_INT(plenum_run(&t, NULL, m, &o, &why), 0);
+		int zero = 1, moving = 0;
+		for (size_t i = 0; i < t.n; i++) {
+			double *p = damped ? t.p_jets : t.p_damping;
+			zero &= p[i] == 0.0 && !signbit(p[i]);
+			moving |= !damped && t.p_jets[i] != 0.0;
+		}
+		CHECK_MSG(zero, "%s is not 0 throughout", damped ? "p_jets with the air off"
+		                                                 : "p_damping without damping");
+		if (!damped)
+			CHECK(moving); /* the air on: the jets push */
+		if (damped && t.n > 250) {
+			size_t i = 250; /* 2.5 s in, mid-swing */
+			double v2 = t.vx[i] * t.vx[i] + t.vy[i] * t.vy[i];
+			double meff = plenum_pendulum_effective_mass(&d.pendulum);
+			double w = sqrt(plenum_pendulum_stiffness(&d.pendulum, d.air.gravity) / meff);
+			double want = meff * (w / 30.0) * v2;
+			CHECK(v2 > 1e-4);
+			CHECK_NEAR(t.p_damping[i], want, 1e-14 * want);
+		}
+		plenum_trajectory_free(&t);
+		plenum_model_free(m);
+	}
+	plenum_design_free(&d);
+}
+
 int main(void)
 {
 	RUN(test_table);
@@ -461,5 +595,7 @@ int main(void)
 	RUN(test_damping);
 	RUN(test_sensitivity);
 	RUN(test_calibration_round_trip);
+	RUN(test_energy_budget);
+	RUN(test_power_columns);
 	return HARNESS_END();
 }
