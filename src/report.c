@@ -1,7 +1,8 @@
 /* src/report.c: `plenum report`, the paper's analyses as a PDF: for a design
  * its figs. 6-11, Table I and Appendix V; for a tracked run its figs. 3 and
  * 4, the histograms, and the measured radial distances against simulated
- * ones (two-sample Kolmogorov-Smirnov).  Independent runs go to threads;
+ * ones (two-sample Kolmogorov-Smirnov); and the energy budget of issue 14:
+ * what the jets put in and the damping takes out.  Independent runs go to threads;
  * every run writes only its own slot, so the thread count changes nothing. */
 #include <errno.h>
 #include <math.h>
@@ -267,6 +268,25 @@ typedef struct {
 	int failed;
 } sampled;
 
+/* The energy budget: the run of figs. 7, 8 and 11 once more, its powers
+ * (plenum_model_power) integrated at every step, the energies and the work
+ * so far kept at the short sample interval. */
+typedef struct {
+	const plenum_model *m;
+	long long every;      /* steps between kept samples */
+	long long calls;      /* steps seen, the start included */
+	size_t n, cap;
+	double *t;            /* s */
+	double *e, *own;      /* J: plenum_model_energy, plenum_model_pendulum_energy */
+	double *pj, *pd;      /* W: p_jets, p_damping */
+	double *wj, *wd;      /* J: their integrals from the start */
+	double jets, damping; /* J, the integrals so far */
+	double t1, pj1, pd1;  /* the previous step's time and powers */
+	double vj1;           /* J, the previous step's jets' potential */
+	double own0, own1;    /* J, the pendulum's own energy at the start and the last step */
+	int failed;
+} energy_budget;
+
 struct plenum_report {
 	plenum_report_options o;
 	char date[40];    /* the PDF's creation date, ISO 8601, or "" */
@@ -300,6 +320,8 @@ struct plenum_report {
 	/* fig. 10 */
 	plenum_trajectory ba, bb;
 	plenum_events ea, eb;
+	/* the energy budget */
+	energy_budget eb_run;
 	/* the tracked run */
 	plenum_tracked_run tr;
 	double *tdr;      /* steps of r between consecutive frames */
@@ -404,6 +426,92 @@ static int run_sampled(sampled *c, const plenum_model *m, double dt, double x0, 
 	return rc;
 }
 
+static int budget_obs(const plenum_state *st, double e, void *payload)
+{
+	energy_budget *b = payload;
+	double pj, pd;
+	plenum_model_power(b->m, st->x, st->y, st->vx, st->vy, &pj, &pd);
+	double own = plenum_model_pendulum_energy(b->m, st->x, st->y, st->vx, st->vy);
+	double vj = e - own; /* the jets' potential */
+	if (b->calls == 0) {
+		b->own0 = own;
+	} else {
+		double h = st->t - b->t1;
+		/* A conservative field's work is the fall of its potential, exactly:
+		 * the trapezoid rule on the steps would miss up to half a step's
+		 * power at each cone rim the tip crosses, where the physical model's
+		 * push jumps (some 2e-6 J over a minute of designs/default.xml, 1 %
+		 * of its energy).  The driven model's push is smooth but has no
+		 * potential. */
+		if (plenum_model_get_kind(b->m) == PLENUM_MODEL_DRIVEN)
+			b->jets += 0.5 * h * (b->pj1 + pj);
+		else
+			b->jets -= vj - b->vj1;
+		b->damping += 0.5 * h * (b->pd1 + pd);
+	}
+	b->t1 = st->t;
+	b->pj1 = pj;
+	b->pd1 = pd;
+	b->vj1 = vj;
+	b->own1 = own;
+	if (b->calls++ % b->every)
+		return 0;
+	if (b->n == b->cap) {
+		b->failed = 1;
+		return 1;
+	}
+	b->t[b->n] = st->t;
+	b->e[b->n] = e;
+	b->own[b->n] = own;
+	b->pj[b->n] = pj;
+	b->pd[b->n] = pd;
+	b->wj[b->n] = b->jets;
+	b->wd[b->n] = b->damping;
+	b->n++;
+	return 0;
+}
+
+static void budget_free(energy_budget *b)
+{
+	free(b->t);
+	free(b->e);
+	free(b->own);
+	free(b->pj);
+	free(b->pd);
+	free(b->wj);
+	free(b->wd);
+	memset(b, 0, sizeof *b);
+}
+
+/* The run of figs. 7, 8 and 11 (the same model, step and start, so the same
+ * motion), observed at every step. */
+static int run_budget(plenum_report *r)
+{
+	energy_budget *b = &r->eb_run;
+	plenum_sim *sim = NULL;
+	plenum_stop why;
+	int rc;
+	memset(b, 0, sizeof *b);
+	b->m = r->m;
+	b->every = llround(r->ss / r->dt);
+	if (b->every < 1)
+		b->every = 1;
+	size_t cap = (size_t)(r->o.duration / r->ss) + 2;
+	double **arr[7] = {&b->t, &b->e, &b->own, &b->pj, &b->pd, &b->wj, &b->wd};
+	for (int k = 0; k < 7; k++)
+		if (!(*arr[k] = malloc(cap * sizeof **arr[k])))
+			return plenum_error(PLENUM_ENOMEM, "out of memory");
+	b->cap = cap;
+	if ((rc = plenum_sim_new(&sim, r->m, NULL, r->dt)) < 0)
+		return rc;
+	plenum_sim_set_state(sim, r->s.x0, r->s.y0, 0.0, 0.0);
+	rc = plenum_sim_run(sim, r->o.duration, r->dt, budget_obs, b, &why);
+	plenum_sim_free(sim);
+	if (rc == 0 && b->failed)
+		rc = plenum_error(PLENUM_ENOMEM, "more samples than planned");
+	return rc;
+}
+
 static void sampled_free(sampled *c)
 {
 	free(c->t);
@@ -500,7 +608,7 @@ static int run_compare(plenum_report *r)
 }
 
 enum { T_LONG, T_MAIN, T_BFLY_A, T_BFLY_B, T_RELEASE, T_COMPARE = T_RELEASE + PLENUM_REPORT_RELEASES,
-       T_COUNT };
+       T_BUDGET, T_COUNT };
 
 typedef struct {
 	int id;
@@ -523,6 +631,7 @@ static int run_task(plenum_report *r, int id)
 	case T_BFLY_A: return run_butterfly(r, 0);
 	case T_BFLY_B: return run_butterfly(r, 1);
 	case T_COMPARE: return run_compare(r);
+	case T_BUDGET: return run_budget(r);
 	default: return run_release(r, id - T_RELEASE);
 	}
 }
@@ -667,6 +776,7 @@ static int design_part(plenum_report *r, const plenum_design *d, task *tasks, si
 	tasks[(*nt)++].id = T_BFLY_B;
 	for (int k = 0; k < PLENUM_REPORT_RELEASES; k++)
 		tasks[(*nt)++].id = T_RELEASE + k;
+	tasks[(*nt)++].id = T_BUDGET;
 	return 0;
 }
 
@@ -702,6 +812,12 @@ static void design_analysis(plenum_report *r, int *rc)
 		s->entries_a += r->ea.items[i].kind == PLENUM_EVENT_ENTER && r->ea.items[i].t <= until;
 	for (size_t i = 0; i < r->eb.n; i++)
 		s->entries_b += r->eb.items[i].kind == PLENUM_EVENT_ENTER && r->eb.items[i].t <= until;
+	const energy_budget *b = &r->eb_run;
+	double span = b->t1 > 0.0 ? b->t1 : 1.0;
+	s->mean_jet_power = b->jets / span;
+	s->mean_damping_power = b->damping / span;
+	s->own_energy_start = b->own0;
+	s->own_energy_end = b->own1;
 }
 
 static int track_part(plenum_report *r, const plenum_tracked_run *tr, task *tasks, size_t *nt)
@@ -841,7 +957,7 @@ int plenum_report_new(plenum_report **out, const plenum_design *d,
 		track_analysis(r, &rc);
 	if (rc < 0)
 		goto done;
-	r->s.pages = (r->has_design ? 1 : 0) + (r->has_track ? 4 + (r->s.compared ? 1 : 0) : 7);
+	r->s.pages = (r->has_design ? 1 : 0) + (r->has_track ? 4 + (r->s.compared ? 1 : 0) : 8);
 	report_date(r);
 	*out = r;
 	r = NULL;
@@ -874,6 +990,7 @@ void plenum_report_free(plenum_report *r)
 	plenum_trajectory_free(&r->bb);
 	plenum_events_free(&r->ea);
 	plenum_events_free(&r->eb);
+	budget_free(&r->eb_run);
 	plenum_tracked_run_free(&r->tr);
 	free(r->tdr);
 	plenum_histogram_free(&r->thx);
@@ -1057,6 +1174,11 @@ static void design_data(datafiles *fs, const plenum_report *r)
 	kv_num(fs, b, "divergence", s->divergence, "s");
 	kv_num(fs, b, "entries_a", (double)s->entries_a, "");
 	kv_num(fs, b, "entries_b", (double)s->entries_b, "");
+	kv_num(fs, b, "mean_jet_power", s->mean_jet_power, "W");
+	kv_num(fs, b, "mean_damping_power", s->mean_damping_power, "W");
+	kv_num(fs, b, "power_balance", s->mean_jet_power - s->mean_damping_power, "W");
+	kv_num(fs, b, "own_energy_start", s->own_energy_start, "J");
+	kv_num(fs, b, "own_energy_end", s->own_energy_end, "J");
 
 	b = df_new(fs, "fig06_layout.tsv", "id\tx_m\ty_m\tdrill\tdiameter_m\n");
 	for (size_t i = 0; i < r->d.nholes; i++) {
@@ -1122,6 +1244,13 @@ static void design_data(datafiles *fs, const plenum_report *r)
 			               sp->power[k]};
 			df_row(fs, b, v, 5);
 		}
+	}
+	const energy_budget *eb = &r->eb_run;
+	b = df_new(fs, "energy.tsv",
+	           "t_s\tenergy_j\town_energy_j\tp_jets_w\tp_damping_w\twork_jets_j\twork_damping_j\n");
+	for (size_t i = 0; i < eb->n; i++) {
+		double v[7] = {eb->t[i], eb->e[i], eb->own[i], eb->pj[i], eb->pd[i], eb->wj[i], eb->wd[i]};
+		df_row(fs, b, v, 7);
 	}
 }
 
@@ -2067,6 +2196,137 @@ static void page_fig11(pdf *p)
 	        f2);
 }
 
+/* ---- the energy budget ---- */
+
+/* The SI prefix that shows magnitude v (>= 0) as 1 to 1000: its factor, and
+ * the prefix in *prefix ("" for none; u for micro, the PDF's text being
+ * ASCII). */
+static double si_prefix(double v, const char **prefix)
+{
+	static const struct {
+		double f;
+		const char *p;
+	} u[] = {{1.0, ""}, {1e3, "m"}, {1e6, "u"}, {1e9, "n"}, {1e12, "p"}, {1e15, "f"}};
+	size_t k = 0;
+	if (v > 0.0)
+		while (k + 1 < sizeof u / sizeof u[0] && v * u[k].f < 1.0)
+			k++;
+	*prefix = u[k].p;
+	return u[k].f;
+}
+
+static double max_abs(const double *v, size_t n)
+{
+	double m = 0.0;
+	for (size_t i = 0; i < n; i++)
+		m = fmax(m, fabs(v[i]));
+	return m;
+}
+
+static void page_energy(pdf *p)
+{
+	const plenum_report *r = p->r;
+	const plenum_report_summary *s = &r->s;
+	const energy_budget *b = &r->eb_run;
+	const char *ep, *pp;
+	char yl[48], cells[4][2][48];
+	page_begin(p, "Energy budget: what the jets put in and the damping takes out");
+	double emax = fmax(fmax(max_abs(b->e, b->n), max_abs(b->own, b->n)),
+	                   fmax(max_abs(b->wj, b->n), max_abs(b->wd, b->n)));
+	double ef = si_prefix(emax, &ep);
+	plenum_axes a = axes_at(p->L + 45, 96, p->R - p->L - 50, 190,
+	                        "Energy of the run of figs. 7, 8 and 11 against time", "t (s)",
+	                        fmt(yl, sizeof yl, "energy (%sJ)", ep));
+	a.yscale = ef;
+	a.x0 = 0.0;
+	a.x1 = r->o.duration;
+	plenum_axes_fit(&a, NULL, b->e, b->n);
+	plenum_axes_fit(&a, NULL, b->own, b->n);
+	a.y0 = fmin(a.y0, 0.0); /* from 0, so that a drift looks its size */
+	a.y1 = a.y1 > a.y0 ? a.y1 + 0.3 * (a.y1 - a.y0) : a.y0 + 1.0;
+	plenum_axes_begin(p->c, &a);
+	plenum_axes_line(p->c, &a, b->t, b->own, b->n, PLENUM_ORANGE, 0.4);
+	plenum_axes_line(p->c, &a, b->t, b->e, b->n, PLENUM_BLUE, 0.6);
+	plenum_legend_entry le[] = {{"energy, the jets' potential included", PLENUM_BLUE, 0},
+	                            {"the pendulum's own: kinetic and gravity's", PLENUM_ORANGE, 0}};
+	plenum_axes_legend(p->c, &a, le, 2);
+	plenum_axes_end(p->c, &a);
+
+	plenum_axes w = axes_at(p->L + 45, 96 + 190 + 62, p->R - p->L - 50, 170,
+	                        "Work done on the pendulum since the start", "t (s)",
+	                        fmt(yl, sizeof yl, "work (%sJ)", ep));
+	w.yscale = ef;
+	w.x0 = 0.0;
+	w.x1 = r->o.duration;
+	w.y0 = 0.0;
+	plenum_axes_fit(&w, NULL, b->wj, b->n);
+	plenum_axes_fit(&w, NULL, b->wd, b->n);
+	if (!(w.y1 > w.y0))
+		w.y1 = w.y0 + 1.0;
+	double span = w.y1 - w.y0;
+	w.y1 += 0.3 * span;
+	w.y0 -= 0.05 * span;
+	plenum_axes_begin(p->c, &w);
+	double zx[2] = {0.0, r->o.duration}, zy[2] = {0.0, 0.0};
+	plenum_axes_line(p->c, &w, zx, zy, 2, PLENUM_GREY, 0.5);
+	plenum_axes_line(p->c, &w, b->t, b->wj, b->n, PLENUM_BLUE, 0.7);
+	plenum_axes_line(p->c, &w, b->t, b->wd, b->n, PLENUM_RED, 0.7);
+	plenum_legend_entry lw[] = {{"put in by the jets", PLENUM_BLUE, 0},
+	                            {"taken out by the damping", PLENUM_RED, 0}};
+	plenum_axes_legend(p->c, &w, lw, 2);
+	plenum_axes_end(p->c, &w);
+
+	/* The time-averaged balance. */
+	double mj = s->mean_jet_power, md = s->mean_damping_power;
+	double own = b->t1 > 0.0 ? (s->own_energy_end - s->own_energy_start) / b->t1 : 0.0;
+	double pf = si_prefix(fmax(fmax(fabs(mj), fabs(md)), fabs(mj - md)), &pp);
+	double y = 96 + 190 + 62 + 170 + 54;
+	y = heading(p, y, fmt(cells[0][0], sizeof cells[0][0], "The balance over the %g s run",
+	                      r->o.duration));
+	const char *lab[4] = {"mean power of the jets", "mean power of the damping",
+	                      "jets less damping", "change of the pendulum's own energy, a second"};
+	double val[4] = {mj, md, mj - md, own};
+	const double cx[2] = {p->L, p->L + 250};
+	for (int k = 0; k < 4; k++) {
+		const char *c[2] = {lab[k], fmt(cells[k][1], sizeof cells[k][1], "%.4g %sW",
+		                                val[k] * pf, pp)};
+		y = row(p, y, cx, 2, c, k == 2, 9.5, PLENUM_BLACK);
+	}
+	y += 6;
+	double gamma = plenum_model_damping_rate(r->m), drift = 0.0;
+	for (size_t i = 1; i < b->n; i++)
+		drift = fmax(drift, fabs(b->e[i] - b->e[0]));
+	char damp[200], jets[400];
+	if (gamma > 0.0)
+		fmt(damp, sizeof damp, "The damping, of quality factor %.4g, takes m (omega / Q) v^2.",
+		    plenum_model_omega(r->m) / gamma);
+	else
+		fmt(damp, sizeof damp,
+		    "The report's runs are undamped, as J is scored (docs/objective.md), so the "
+		    "damping takes nothing.");
+	if (r->o.model == PLENUM_MODEL_PAPER)
+		fmt(jets, sizeof jets,
+		    "The paper's scheme keeps neither balance to the step's accuracy: it applies half "
+		    "the acceleration (its period is sqrt(2) too long), so the pendulum's energy does "
+		    "not follow the forces' work, and the energy wanders up to %.3g %sJ from its "
+		    "start.",
+		    drift * ef, ep);
+	else
+		fmt(jets, sizeof jets,
+		    "The physical model's jets are a conservative field: what they put in they take "
+		    "back, so their work, integrated exactly, is the fall of their potential, and the "
+		    "energy that counts it stays level, to the integrator's %.2g of its start.",
+		    b->n && b->e[0] != 0.0 ? drift / fabs(b->e[0]) : 0.0);
+	caption(p, y,
+	        "The run of figs. 7, 8 and 11 (from rest at (%.2f, %.2f) mm, at the recommended "
+	        "%.1f Pa above ambient, dt %g ms), its powers integrated over every step: the jets' "
+	        "push on the tip dotted with its velocity, and the damping's m (omega / Q) v^2, as "
+	        "`plenum simulate` gives them in its p_jets and p_damping columns. Their difference "
+	        "is the rate of change of the pendulum's own energy, kinetic and gravity's, without "
+	        "the jets' potential. %s %s energy.tsv with --data holds the series.",
+	        s->x0 * MM, s->y0 * MM, s->eval.recommended_pressure, r->dt * 1e3, damp, jets);
+}
+
 /* ---- a tracked run: the paper's figs. 3 and 4, histograms, comparison ---- */
 
 static void page_track_summary(pdf *p)
@@ -2408,6 +2668,7 @@ int plenum_report_pdf(const plenum_report *r, plenum_buf *out)
 		page_fig10(&p);
 		page_fig11(&p);
 		page_valve(&p);
+		page_energy(&p);
 	} else {
 		page_track_summary(&p);
 		page_fig3(&p);

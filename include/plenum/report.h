@@ -2,7 +2,9 @@
  * A4), for a design (its figs. 6-11, Table I and Appendix V) or for a run
  * filmed and tracked as its "Machine Vision Data Collection" did (figs. 3
  * and 4 and the histograms; with a design also the measured radial
- * distances against simulated ones), and each figure's data as TSV.
+ * distances against simulated ones), the energy budget of a design's run
+ * (what the jets put in and the damping takes out), and each figure's data
+ * as TSV.
  *
  *     plenum_report_options o = PLENUM_REPORT_OPTIONS_INIT;
  *     plenum_report *r = NULL;
@@ -68,7 +70,8 @@ void plenum_tracked_run_free(plenum_tracked_run *t);
 typedef struct {
 	uint64_t seed;          /* release-set seed of the figures and of J, PLENUM_EVAL_SEED */
 	unsigned releases;      /* releases of J, PLENUM_EVAL_RELEASES */
-	double duration;        /* s, the run of figs. 7, 8 and 11 (track: the comparison run), 1000 */
+	double duration;        /* s, the run of figs. 7, 8, 11 and the energy budget (track: the
+	                           comparison run), 1000 */
 	double long_duration;   /* s, the run of fig. 9, 100000 */
 	double long_sample;     /* s, its sample interval, 50 */
 	double step_sample;     /* s, sample interval of figs. 8, 10 and 11, 0.05 */
@@ -105,6 +108,13 @@ typedef struct {
 	double x0, y0;             /* its point */
 	double divergence;         /* s, when the butterfly starts part; negative if never */
 	size_t entries_a, entries_b; /* cone entries of each start before then */
+	/* The energy budget of the run of figs. 7, 8 and 11, its powers
+	 * (plenum_model_power) integrated at every step: their time averages,
+	 * and the pendulum's own energy (plenum_model_pendulum_energy) at its
+	 * start and end, whose change over the run is the difference of the two
+	 * means times the duration. */
+	double mean_jet_power, mean_damping_power; /* W */
+	double own_energy_start, own_energy_end;   /* J */
 	double period;             /* s, dominant period of r over the whole run */
 	double periods[PLENUM_REPORT_PORTIONS]; /* s, per portion (fig. 11) */
 	double dr_mean, dr_sd;     /* fig. 8: normal fit of the steps of r */

@@ -49,11 +49,11 @@ legend_inside() {
 	}'
 }
 
-begin "report/design: 8 letter pages with every figure's title"
+begin "report/design: 9 letter pages with every figure's title"
 run report "$D" -o "$T/r.pdf" $SHORT --data "$T/data"
 expect_status 0
 expect_file "$T/r.pdf"
-[ "$(pages "$T/r.pdf")" = 8 ] || fail "pages: $(pages "$T/r.pdf"), expected 8"
+[ "$(pages "$T/r.pdf")" = 9 ] || fail "pages: $(pages "$T/r.pdf"), expected 9"
 size "$T/r.pdf" | grep -q '^612 x 792 pts (letter)' || fail "page size: $(size "$T/r.pdf")"
 for title in "Summary: chaotic coverage and parameters" \
 	"Layout: holes at true size, numbered, with drills" \
@@ -66,15 +66,17 @@ for title in "Summary: chaotic coverage and parameters" \
 	"Table I: hole interactions before the divergence" \
 	"Fig. 11: DFT of r over portions of the run, DC removed" \
 	"Parameters (as the paper's Appendix V)" "Pendulum length" "Cone apex half angle" \
-	"The valve: J against the plenum pressure" "plenum pressure above ambient (Pa)"; do
+	"The valve: J against the plenum pressure" "plenum pressure above ambient (Pa)" \
+	"Energy budget: what the jets put in and the damping takes out" \
+	"Work done on the pendulum since the start" "mean power of the jets"; do
 	has_text "$T/r.pdf" "$title"
 done
 # Each page carries its number.
-has_text "$T/r.pdf" "page 8 of 8"
-expect_err "wrote $T/r.pdf (8 pages)"
+has_text "$T/r.pdf" "page 9 of 9"
+expect_err "wrote $T/r.pdf (9 pages)"
 for f in summary fig06_layout fig06_trajectories releases fig07_radial fig08_radial_steps \
 	fig09_positions fig09_x_histogram fig09_y_histogram fig10_butterfly table1_interactions \
-	fig11_spectra; do
+	fig11_spectra energy; do
 	expect_file "$T/data/$f.tsv"
 done
 end
@@ -147,6 +149,18 @@ awk -F '\t' 'NR == FNR { if ($1 ~ /^period_/) p[substr($1, 8)] = $2; next }
 	END { for (k = 1; k <= 4; k++) { tol = 0.6 * df
 		if (!(k in p) || (1 / p[k] - f[k])^2 > tol * tol) { print k, p[k], f[k]; exit 1 } } }' \
 	"$S" "$T/data/fig11_spectra.tsv" || fail "fig. 11 periods differ from the spectra's peaks"
+# The energy budget: 60 s every 0.05 s, the start included; undamped, so the
+# damping takes nothing; the jets' work less the damping's is the change of
+# the pendulum's own energy (to 1e-4 of it), and the summary's balance is
+# that change over the run's 60 s.
+awk -F '\t' -v bal="$(key "$S" power_balance)" -v dmp="$(key "$S" mean_damping_power)" '
+	NR == 2 { o0 = $3 } NR > 1 { n++; if ($5 != 0 || $7 != 0) bad = "p_damping " $5 }
+	END { d = ($3 - o0) - ($6 - $7); if (d < 0) d = -d
+		if (d > 1e-4 * o0) bad = "own energy " $3 - o0 ", work " $6 - $7
+		d = bal * 60 - ($6 - $7); if (d < 0) d = -d
+		if (d > 1e-9 * o0) bad = "balance " bal " W over 60 s, work " $6 - $7 " J"
+		if (n != 1201 || dmp != 0) bad = bad " rows " n " damping " dmp
+		if (bad) { print bad; exit 1 } }' "$T/data/energy.tsv" || fail "energy.tsv disagrees with itself or the summary"
 # The holes of fig. 6 are the design's.
 [ "$(awk 'END { print NR - 1 }' "$T/data/fig06_layout.tsv")" = 20 ] || fail "fig. 6 holes"
 end
@@ -182,7 +196,7 @@ begin "report/paper: a4 pages"
 run report "$D" -o "$T/a4.pdf" $SHORT --paper a4
 expect_status 0
 size "$T/a4.pdf" | grep -q '^595.276 x 841.89 pts (A4)' || fail "page size: $(size "$T/a4.pdf")"
-[ "$(pages "$T/a4.pdf")" = 8 ] || fail "a4 pages"
+[ "$(pages "$T/a4.pdf")" = 9 ] || fail "a4 pages: $(pages "$T/a4.pdf"), expected 9"
 end
 
 begin "report/stdout: -o - writes the PDF to standard output"

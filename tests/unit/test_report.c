@@ -2,7 +2,8 @@
  * recovered from synthetic normal samples, the DFT's period of a synthetic
  * sine, the Kolmogorov-Smirnov statistic on samples computed by hand), the
  * track table reader, and short reports of a design and of a tracked run:
- * their pages, J as evaluate gives it, determinism across thread counts. */
+ * their pages, J as evaluate gives it, the energy budget, determinism across
+ * thread counts. */
 #include "harness.h"
 #include "plenum.h"
 
@@ -242,7 +243,7 @@ static void test_report_design(void)
 	if (!r)
 		goto done;
 	const plenum_report_summary *s = plenum_report_get_summary(r);
-	CHECK_EQ_INT(s->pages, 8);
+	CHECK_EQ_INT(s->pages, 9);
 	CHECK(s->has_design && !s->has_track);
 	CHECK_EQ_INT(s->violations, 0);
 	/* J is evaluate's, bit for bit, for the same seed, releases and step. */
@@ -266,11 +267,20 @@ static void test_report_design(void)
 	CHECK_MSG(s->divergence > 0.0 && s->divergence < 20.0, "divergence at %g s", s->divergence);
 	CHECK(s->entries_a > 0 && s->entries_b > 0);
 	CHECK_NEAR(s->dt, 1e-3, 0.0);
+	/* The energy budget: the report's runs are undamped, and the jets'
+	 * mean power is the pendulum's own energy's change over the run, to
+	 * the integrator's energy drift. */
+	CHECK(s->mean_damping_power == 0.0);
+	CHECK(s->own_energy_start > 0.0 && s->own_energy_end > 0.0);
+	double change = s->own_energy_end - s->own_energy_start;
+	double put_in = (s->mean_jet_power - s->mean_damping_power) * o.duration;
+	CHECK_MSG(fabs(change - put_in) <= 1e-4 * s->own_energy_start,
+	          "own energy changed by %.9e J, the jets put in %.9e J", change, put_in);
 	CHECK(plenum_report_pdf(r, &a) == 0);
 	CHECK(a.len > 1000 && !memcmp(a.data, "%PDF-", 5));
-	/* Seven letter pages, dated by the design (cairo writes the date with
+	/* Nine letter pages, dated by the design (cairo writes the date with
 	 * or without the D: prefix by version). */
-	CHECK_EQ_INT(count(a.data, a.len, "/MediaBox [ 0 0 612 792 ]"), 8);
+	CHECK_EQ_INT(count(a.data, a.len, "/MediaBox [ 0 0 612 792 ]"), 9);
 	CHECK_EQ_INT(count(a.data, a.len, "/CreationDate (20261214") +
 	                 count(a.data, a.len, "/CreationDate (D:20261214"),
 	             1);
@@ -301,7 +311,7 @@ static void test_report_a4_without_date(void)
 	o.paper = PLENUM_PAPER_A4;
 	CHECK(plenum_report_new(&r, &d, NULL, &o) == 0);
 	if (r && plenum_report_pdf(r, &a) == 0) {
-		CHECK_EQ_INT(count(a.data, a.len, "/MediaBox [ 0 0 595.275591 841.889764 ]"), 8);
+		CHECK_EQ_INT(count(a.data, a.len, "/MediaBox [ 0 0 595.275591 841.889764 ]"), 9);
 		CHECK(count(a.data, a.len, "/CreationDate") == 0);
 	} else {
 		CHECK_MSG(0, "%s", plenum_error_message());
