@@ -95,16 +95,16 @@ static int write_data(const char *path, out_format f, const run *a, const run *b
 		n = b->tr.n;
 	for (size_t i = 0; i < n && rc == 0; i++) {
 		const plenum_trajectory *t = &a->tr;
-		rc |= plenum_buf_printf(&buf, "%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g",
-		                        t->t[i], sep, t->x[i], sep, t->y[i], sep,
+		rc |= plenum_buf_printf(&buf, "%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g"
+		                        "%s%.10g%s%.10g", t->t[i], sep, t->x[i], sep, t->y[i], sep,
 		                        plenum_trajectory_r(t, i), sep, t->vx[i], sep, t->vy[i], sep,
 		                        t->energy[i], sep, t->p_jets[i], sep, t->p_damping[i]);
 		if (b) {
 			t = &b->tr;
-			rc |= plenum_buf_printf(&buf, "%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g",
-			                        sep, t->x[i], sep, t->y[i], sep, plenum_trajectory_r(t, i),
-			                        sep, t->vx[i], sep, t->vy[i], sep, t->energy[i], sep,
-			                        t->p_jets[i], sep, t->p_damping[i]);
+			rc |= plenum_buf_printf(&buf, "%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g%s%.10g"
+			                        "%s%.10g%s%.10g", sep, t->x[i], sep, t->y[i], sep,
+			                        plenum_trajectory_r(t, i), sep, t->vx[i], sep, t->vy[i], sep,
+			                        t->energy[i], sep, t->p_jets[i], sep, t->p_damping[i]);
 		}
 		rc |= plenum_buf_puts(&buf, "\n");
 	}
