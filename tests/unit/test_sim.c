@@ -2,8 +2,9 @@
  * period 2 pi sqrt(L/g) within 0.1 % and the paper scheme's sqrt(2) longer
  * within 0.5 %, energy drift over 1000 s below 1e-3 and shrinking with dt,
  * located cone crossings, the driver's stop reasons and observer, a tip at
- * rest or over a hole's centre, many jets at once, and sensitivity to the
- * start (1e-7 m apart, parted by 1 cm within 60 s). */
+ * rest or over a hole's centre, many jets at once, sensitivity to the start
+ * (1e-7 m apart, parted by 1 cm within 60 s), and the energy budget: the
+ * pendulum's own energy changes by the integral of p_jets - p_damping. */
 #include "harness.h"
 #include "plenum.h"
 
