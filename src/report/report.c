@@ -1,6 +1,7 @@
 /* src/report/report.c: `plenum report`'s runs: for a design J, the release
  * points of fig. 6, the run of figs. 7, 8 and 11, the long run of fig. 9 and
- * the butterfly experiment of fig. 10; for a tracked run its steps and
+ * the butterfly experiment of fig. 10, and that run observed at every step
+ * for the energy budget; for a tracked run its steps and
  * histograms, and the simulated run it is compared with (two-sample
  * Kolmogorov-Smirnov).  Independent runs go to the thread pool; every run
  * writes only its own slot, so the thread count changes nothing.  The
@@ -106,6 +107,92 @@ static int run_sampled(sampled *c, const plenum_model *m, double dt, double x0, 
 	return rc;
 }
 
+static int budget_obs(const plenum_state *st, double e, void *payload)
+{
+	energy_budget *b = payload;
+	double pj, pd;
+	plenum_model_power(b->m, st->x, st->y, st->vx, st->vy, &pj, &pd);
+	double own = plenum_model_pendulum_energy(b->m, st->x, st->y, st->vx, st->vy);
+	double vj = e - own; /* the jets' potential */
+	if (b->calls == 0) {
+		b->own0 = own;
+	} else {
+		double h = st->t - b->t1;
+		/* A conservative field's work is the fall of its potential, exactly:
+		 * the trapezoid rule on the steps would miss up to half a step's
+		 * power at each cone rim the tip crosses, where the physical model's
+		 * push jumps (some 2e-6 J over a minute of designs/default.xml, 1 %
+		 * of its energy).  The driven model's push is smooth but has no
+		 * potential. */
+		if (plenum_model_get_kind(b->m) == PLENUM_MODEL_DRIVEN)
+			b->jets += 0.5 * h * (b->pj1 + pj);
+		else
+			b->jets -= vj - b->vj1;
+		b->damping += 0.5 * h * (b->pd1 + pd);
+	}
+	b->t1 = st->t;
+	b->pj1 = pj;
+	b->pd1 = pd;
+	b->vj1 = vj;
+	b->own1 = own;
+	if (b->calls++ % b->every)
+		return 0;
+	if (b->n == b->cap) {
+		b->failed = 1;
+		return 1;
+	}
+	b->t[b->n] = st->t;
+	b->e[b->n] = e;
+	b->own[b->n] = own;
+	b->pj[b->n] = pj;
+	b->pd[b->n] = pd;
+	b->wj[b->n] = b->jets;
+	b->wd[b->n] = b->damping;
+	b->n++;
+	return 0;
+}
+
+static void budget_free(energy_budget *b)
+{
+	free(b->t);
+	free(b->e);
+	free(b->own);
+	free(b->pj);
+	free(b->pd);
+	free(b->wj);
+	free(b->wd);
+	memset(b, 0, sizeof *b);
+}
+
+/* The run of figs. 7, 8 and 11 (the same model, step and start, so the same
+ * motion), observed at every step. */
+static int run_budget(plenum_report *r)
+{
+	energy_budget *b = &r->eb_run;
+	plenum_sim *sim = NULL;
+	plenum_stop why;
+	int rc;
+	memset(b, 0, sizeof *b);
+	b->m = r->m;
+	b->every = llround(r->ss / r->dt);
+	if (b->every < 1)
+		b->every = 1;
+	size_t cap = (size_t)(r->o.duration / r->ss) + 2;
+	double **arr[7] = {&b->t, &b->e, &b->own, &b->pj, &b->pd, &b->wj, &b->wd};
+	for (int k = 0; k < 7; k++)
+		if (!(*arr[k] = malloc(cap * sizeof **arr[k])))
+			return plenum_error(PLENUM_ENOMEM, "out of memory");
+	b->cap = cap;
+	if ((rc = plenum_sim_new(&sim, r->m, NULL, r->dt)) < 0)
+		return rc;
+	plenum_sim_set_state(sim, r->s.x0, r->s.y0, 0.0, 0.0);
+	rc = plenum_sim_run(sim, r->o.duration, r->dt, budget_obs, b, &why);
+	plenum_sim_free(sim);
+	if (rc == 0 && b->failed)
+		rc = plenum_error(PLENUM_ENOMEM, "more samples than planned");
+	return rc;
+}
+
 static void sampled_free(sampled *c)
 {
 	free(c->t);
@@ -202,7 +289,7 @@ static int run_compare(plenum_report *r)
 }
 
 enum { T_LONG, T_MAIN, T_BFLY_A, T_BFLY_B, T_RELEASE, T_COMPARE = T_RELEASE + PLENUM_REPORT_RELEASES,
-       T_COUNT };
+       T_BUDGET, T_COUNT };
 
 typedef struct {
 	int id;
@@ -225,6 +312,7 @@ static int run_task(void *arg, size_t k, unsigned worker)
 	case T_BFLY_A: return run_butterfly(r, 0);
 	case T_BFLY_B: return run_butterfly(r, 1);
 	case T_COMPARE: return run_compare(r);
+	case T_BUDGET: return run_budget(r);
 	default: return run_release(r, id - T_RELEASE);
 	}
 }
@@ -327,6 +415,7 @@ static int design_part(plenum_report *r, const plenum_design *d, task *tasks, si
 	tasks[(*nt)++].id = T_BFLY_B;
 	for (int k = 0; k < PLENUM_REPORT_RELEASES; k++)
 		tasks[(*nt)++].id = T_RELEASE + k;
+	tasks[(*nt)++].id = T_BUDGET;
 	return 0;
 }
 
@@ -362,6 +451,12 @@ static void design_analysis(plenum_report *r, int *rc)
 		s->entries_a += r->ea.items[i].kind == PLENUM_EVENT_ENTER && r->ea.items[i].t <= until;
 	for (size_t i = 0; i < r->eb.n; i++)
 		s->entries_b += r->eb.items[i].kind == PLENUM_EVENT_ENTER && r->eb.items[i].t <= until;
+	const energy_budget *b = &r->eb_run;
+	double span = b->t1 > 0.0 ? b->t1 : 1.0;
+	s->mean_jet_power = b->jets / span;
+	s->mean_damping_power = b->damping / span;
+	s->own_energy_start = b->own0;
+	s->own_energy_end = b->own1;
 }
 
 static int track_part(plenum_report *r, const plenum_tracked_run *tr, task *tasks, size_t *nt)
@@ -501,7 +596,7 @@ int plenum_report_new(plenum_report **out, const plenum_design *d,
 		track_analysis(r, &rc);
 	if (rc < 0)
 		goto done;
-	r->s.pages = (r->has_design ? 1 : 0) + (r->has_track ? 4 + (r->s.compared ? 1 : 0) : 7);
+	r->s.pages = (r->has_design ? 1 : 0) + (r->has_track ? 4 + (r->s.compared ? 1 : 0) : 8);
 	report_date(r);
 	*out = r;
 	r = NULL;
@@ -534,6 +629,7 @@ void plenum_report_free(plenum_report *r)
 	plenum_trajectory_free(&r->bb);
 	plenum_events_free(&r->ea);
 	plenum_events_free(&r->eb);
+	budget_free(&r->eb_run);
 	plenum_tracked_run_free(&r->tr);
 	free(r->tdr);
 	plenum_histogram_free(&r->thx);

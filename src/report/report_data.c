@@ -172,6 +172,11 @@ static void design_data(datafiles *fs, const plenum_report *r)
 	kv_num(fs, b, "divergence", s->divergence, "s");
 	kv_num(fs, b, "entries_a", (double)s->entries_a, "");
 	kv_num(fs, b, "entries_b", (double)s->entries_b, "");
+	kv_num(fs, b, "mean_jet_power", s->mean_jet_power, "W");
+	kv_num(fs, b, "mean_damping_power", s->mean_damping_power, "W");
+	kv_num(fs, b, "power_balance", s->mean_jet_power - s->mean_damping_power, "W");
+	kv_num(fs, b, "own_energy_start", s->own_energy_start, "J");
+	kv_num(fs, b, "own_energy_end", s->own_energy_end, "J");
 
 	b = df_new(fs, "fig06_layout.tsv", "id\tx_m\ty_m\tdrill\tdiameter_m\n");
 	for (size_t i = 0; i < r->d.nholes; i++) {
@@ -237,6 +242,13 @@ static void design_data(datafiles *fs, const plenum_report *r)
 			               sp->power[k]};
 			df_row(fs, b, v, 5);
 		}
+	}
+	const energy_budget *eb = &r->eb_run;
+	b = df_new(fs, "energy.tsv",
+	           "t_s\tenergy_j\town_energy_j\tp_jets_w\tp_damping_w\twork_jets_j\twork_damping_j\n");
+	for (size_t i = 0; i < eb->n; i++) {
+		double v[7] = {eb->t[i], eb->e[i], eb->own[i], eb->pj[i], eb->pd[i], eb->wj[i], eb->wd[i]};
+		df_row(fs, b, v, 7);
 	}
 }
 

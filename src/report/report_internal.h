@@ -23,6 +23,25 @@ typedef struct {
 	int failed;
 } sampled;
 
+/* The energy budget: the run of figs. 7, 8 and 11 once more, its powers
+ * (plenum_model_power) integrated at every step, the energies and the work
+ * so far kept at the short sample interval. */
+typedef struct {
+	const plenum_model *m;
+	long long every;      /* steps between kept samples */
+	long long calls;      /* steps seen, the start included */
+	size_t n, cap;
+	double *t;            /* s */
+	double *e, *own;      /* J: plenum_model_energy, plenum_model_pendulum_energy */
+	double *pj, *pd;      /* W: p_jets, p_damping */
+	double *wj, *wd;      /* J: their integrals from the start */
+	double jets, damping; /* J, the integrals so far */
+	double t1, pj1, pd1;  /* the previous step's time and powers */
+	double vj1;           /* J, the previous step's jets' potential */
+	double own0, own1;    /* J, the pendulum's own energy at the start and the last step */
+	int failed;
+} energy_budget;
+
 struct plenum_report {
 	plenum_report_options o;
 	char date[40];    /* the PDF's creation date, ISO 8601, or "" */
@@ -56,6 +75,8 @@ struct plenum_report {
 	/* fig. 10 */
 	plenum_trajectory ba, bb;
 	plenum_events ea, eb;
+	/* the energy budget */
+	energy_budget eb_run;
 	/* the tracked run */
 	plenum_tracked_run tr;
 	double *tdr;      /* steps of r between consecutive frames */

@@ -1,6 +1,6 @@
 /* src/report/report_pdf.c: the report as a PDF over plot.h's canvas: for a
  * design its summary (the paper's Appendix V, with J), the layout, figs.
- * 6-11, the valve curve and Table I; for a tracked run figs. 3 and 4, the
+ * 6-11, the valve curve, Table I and the energy budget; for a tracked run figs. 3 and 4, the
  * histograms and the measured radial distances against simulated ones. */
 #include <math.h>
 #include <stdarg.h>
@@ -838,6 +838,137 @@ static void page_fig11(pdf *p)
 	        f2);
 }
 
+/* ---- the energy budget ---- */
+
+/* The SI prefix that shows magnitude v (>= 0) as 1 to 1000: its factor, and
+ * the prefix in *prefix ("" for none; u for micro, the PDF's text being
+ * ASCII). */
+static double si_prefix(double v, const char **prefix)
+{
+	static const struct {
+		double f;
+		const char *p;
+	} u[] = {{1.0, ""}, {1e3, "m"}, {1e6, "u"}, {1e9, "n"}, {1e12, "p"}, {1e15, "f"}};
+	size_t k = 0;
+	if (v > 0.0)
+		while (k + 1 < sizeof u / sizeof u[0] && v * u[k].f < 1.0)
+			k++;
+	*prefix = u[k].p;
+	return u[k].f;
+}
+
+static double max_abs(const double *v, size_t n)
+{
+	double m = 0.0;
+	for (size_t i = 0; i < n; i++)
+		m = fmax(m, fabs(v[i]));
+	return m;
+}
+
+static void page_energy(pdf *p)
+{
+	const plenum_report *r = p->r;
+	const plenum_report_summary *s = &r->s;
+	const energy_budget *b = &r->eb_run;
+	const char *ep, *pp;
+	char yl[48], cells[4][2][48];
+	page_begin(p, "Energy budget: what the jets put in and the damping takes out");
+	double emax = fmax(fmax(max_abs(b->e, b->n), max_abs(b->own, b->n)),
+	                   fmax(max_abs(b->wj, b->n), max_abs(b->wd, b->n)));
+	double ef = si_prefix(emax, &ep);
+	plenum_axes a = axes_at(p->L + 45, 96, p->R - p->L - 50, 190,
+	                        "Energy of the run of figs. 7, 8 and 11 against time", "t (s)",
+	                        fmt(yl, sizeof yl, "energy (%sJ)", ep));
+	a.yscale = ef;
+	a.x0 = 0.0;
+	a.x1 = r->o.duration;
+	plenum_axes_fit(&a, NULL, b->e, b->n);
+	plenum_axes_fit(&a, NULL, b->own, b->n);
+	a.y0 = fmin(a.y0, 0.0); /* from 0, so that a drift looks its size */
+	a.y1 = a.y1 > a.y0 ? a.y1 + 0.3 * (a.y1 - a.y0) : a.y0 + 1.0;
+	plenum_axes_begin(p->c, &a);
+	plenum_axes_line(p->c, &a, b->t, b->own, b->n, PLENUM_ORANGE, 0.4);
+	plenum_axes_line(p->c, &a, b->t, b->e, b->n, PLENUM_BLUE, 0.6);
+	plenum_legend_entry le[] = {{"energy, the jets' potential included", PLENUM_BLUE, 0},
+	                            {"the pendulum's own: kinetic and gravity's", PLENUM_ORANGE, 0}};
+	plenum_axes_legend(p->c, &a, le, 2);
+	plenum_axes_end(p->c, &a);
+
+	plenum_axes w = axes_at(p->L + 45, 96 + 190 + 62, p->R - p->L - 50, 170,
+	                        "Work done on the pendulum since the start", "t (s)",
+	                        fmt(yl, sizeof yl, "work (%sJ)", ep));
+	w.yscale = ef;
+	w.x0 = 0.0;
+	w.x1 = r->o.duration;
+	w.y0 = 0.0;
+	plenum_axes_fit(&w, NULL, b->wj, b->n);
+	plenum_axes_fit(&w, NULL, b->wd, b->n);
+	if (!(w.y1 > w.y0))
+		w.y1 = w.y0 + 1.0;
+	double span = w.y1 - w.y0;
+	w.y1 += 0.3 * span;
+	w.y0 -= 0.05 * span;
+	plenum_axes_begin(p->c, &w);
+	double zx[2] = {0.0, r->o.duration}, zy[2] = {0.0, 0.0};
+	plenum_axes_line(p->c, &w, zx, zy, 2, PLENUM_GREY, 0.5);
+	plenum_axes_line(p->c, &w, b->t, b->wj, b->n, PLENUM_BLUE, 0.7);
+	plenum_axes_line(p->c, &w, b->t, b->wd, b->n, PLENUM_RED, 0.7);
+	plenum_legend_entry lw[] = {{"put in by the jets", PLENUM_BLUE, 0},
+	                            {"taken out by the damping", PLENUM_RED, 0}};
+	plenum_axes_legend(p->c, &w, lw, 2);
+	plenum_axes_end(p->c, &w);
+
+	/* The time-averaged balance. */
+	double mj = s->mean_jet_power, md = s->mean_damping_power;
+	double own = b->t1 > 0.0 ? (s->own_energy_end - s->own_energy_start) / b->t1 : 0.0;
+	double pf = si_prefix(fmax(fmax(fabs(mj), fabs(md)), fabs(mj - md)), &pp);
+	double y = 96 + 190 + 62 + 170 + 54;
+	y = heading(p, y, fmt(cells[0][0], sizeof cells[0][0], "The balance over the %g s run",
+	                      r->o.duration));
+	const char *lab[4] = {"mean power of the jets", "mean power of the damping",
+	                      "jets less damping", "change of the pendulum's own energy, a second"};
+	double val[4] = {mj, md, mj - md, own};
+	const double cx[2] = {p->L, p->L + 250};
+	for (int k = 0; k < 4; k++) {
+		const char *c[2] = {lab[k], fmt(cells[k][1], sizeof cells[k][1], "%.4g %sW",
+		                                val[k] * pf, pp)};
+		y = row(p, y, cx, 2, c, k == 2, 9.5, PLENUM_BLACK);
+	}
+	y += 6;
+	double gamma = plenum_model_damping_rate(r->m), drift = 0.0;
+	for (size_t i = 1; i < b->n; i++)
+		drift = fmax(drift, fabs(b->e[i] - b->e[0]));
+	char damp[200], jets[400];
+	if (gamma > 0.0)
+		fmt(damp, sizeof damp, "The damping, of quality factor %.4g, takes m (omega / Q) v^2.",
+		    plenum_model_omega(r->m) / gamma);
+	else
+		fmt(damp, sizeof damp,
+		    "The report's runs are undamped, as J is scored (docs/objective.md), so the "
+		    "damping takes nothing.");
+	if (r->o.model == PLENUM_MODEL_PAPER)
+		fmt(jets, sizeof jets,
+		    "The paper's scheme keeps neither balance to the step's accuracy: it applies half "
+		    "the acceleration (its period is sqrt(2) too long), so the pendulum's energy does "
+		    "not follow the forces' work, and the energy wanders up to %.3g %sJ from its "
+		    "start.",
+		    drift * ef, ep);
+	else
+		fmt(jets, sizeof jets,
+		    "The physical model's jets are a conservative field: what they put in they take "
+		    "back, so their work, integrated exactly, is the fall of their potential, and the "
+		    "energy that counts it stays level, to the integrator's %.2g of its start.",
+		    b->n && b->e[0] != 0.0 ? drift / fabs(b->e[0]) : 0.0);
+	caption(p, y,
+	        "The run of figs. 7, 8 and 11 (from rest at (%.2f, %.2f) mm, at the recommended "
+	        "%.1f Pa above ambient, dt %g ms), its powers integrated over every step: the jets' "
+	        "push on the tip dotted with its velocity, and the damping's m (omega / Q) v^2, as "
+	        "`plenum simulate` gives them in its p_jets and p_damping columns. Their difference "
+	        "is the rate of change of the pendulum's own energy, kinetic and gravity's, without "
+	        "the jets' potential. %s %s energy.tsv with --data holds the series.",
+	        s->x0 * MM, s->y0 * MM, s->eval.recommended_pressure, r->dt * 1e3, damp, jets);
+}
+
 /* ---- a tracked run: the paper's figs. 3 and 4, histograms, comparison ---- */
 
 static void page_track_summary(pdf *p)
@@ -1179,6 +1310,7 @@ int plenum_report_pdf(const plenum_report *r, plenum_buf *out)
 		page_fig10(&p);
 		page_fig11(&p);
 		page_valve(&p);
+		page_energy(&p);
 	} else {
 		page_track_summary(&p);
 		page_fig3(&p);
