@@ -42,7 +42,7 @@ BENCH_BIN = $(BENCH_SRC:tests/bench/%.c=$(BUILD)/bench/%)
 DEPS_STAMP = build/.deps-ok
 
 .PHONY: all deps test-tools run check test asan unit bench bench-optimise \
-	bench-study templates install fuzz clean symbols
+	bench-study templates install fuzz clean symbols layers
 
 all: $(BUILD)/plenum $(BUILD)/libplenum.a $(TEST_BIN) $(BUILD)/plenum.pc
 
@@ -131,6 +131,11 @@ bench-study: all
 
 templates: $(BUILD)/plenum
 	@sh tools/templates.sh $(BUILD)/plenum
+
+# Every include and every call of the library points down its layers
+# (docs/architecture.md).
+layers: $(BUILD)/libplenum.a $(BUILD)/plenum
+	@sh tools/layers.sh $(BUILD)
 
 # Every exported symbol of the library carries the plenum_ prefix.
 symbols: $(BUILD)/libplenum.a

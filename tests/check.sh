@@ -55,6 +55,12 @@ static_checks() {
 		echo "FAIL static/symbols-prefixed"
 		printf '%s\n' "$out" | head -n 20 | sed 's/^/#   /'
 	fi
+	if out=$(make --no-print-directory layers 2>&1); then
+		echo "PASS static/layers-point-down"
+	else
+		echo "FAIL static/layers-point-down"
+		printf '%s\n' "$out" | head -n 20 | sed 's/^/#   /'
+	fi
 }
 
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
