@@ -1,7 +1,9 @@
 /* tests/bench/bench_sim.c: integration throughput on the objective's
  * workload (designs/default-regulated.xml at evaluate's defaults: every release and
  * its Benettin shadow count as steps), through the batched AVX2 lanes and
- * through the plain scalar loop over every hole, on one thread, per second
+ * through the plain scalar loop over every hole, and for comparison the
+ * paper's own physics loop (model paper: its Appendix III scheme over every
+ * hole, here at the same 1 ms step), on one thread, per second
  * of the process's CPU time (so that other work on the machine does not
  * count against it); then the wall time of a default evaluate on 1 and 2
  * threads, and of the built device's (designs/default.xml: every setting
@@ -55,16 +57,25 @@ int main(int argc, char **argv)
 	o.reference = 1;
 	double tr = timed(&d, &o, &ref, &cr);
 	o.reference = 0;
+	plenum_eval_result paper;
+	double cp;
+	o.model = PLENUM_MODEL_PAPER;
+	o.dt = fast.dt;
+	double tp = timed(&d, &o, &paper, &cp);
+	o.model = PLENUM_MODEL_PHYSICAL;
 	o.threads = 2;
 	double t2 = timed(&d, &o, &two, &c2);
-	if (tf < 0 || tr < 0 || t2 < 0)
+	if (tf < 0 || tr < 0 || tp < 0 || t2 < 0)
 		return 1;
 	double sf = (double)fast.steps / cf, sr = (double)ref.steps / cr;
+	double sp = (double)paper.steps / cp;
 	printf("workload: %s, %u releases x %g s at dt %g ms, each with a shadow: %llu steps\n", path,
 	       fast.releases, fast.duration, fast.dt * 1e3, (unsigned long long)fast.steps);
 	printf("batched lanes (1 thread):        %8.1f million steps/s/core\n", sf / 1e6);
 	printf("scalar reference (1 thread):     %8.1f million steps/s/core\n", sr / 1e6);
 	printf("ratio:                           %8.2f\n", sf / sr);
+	printf("the paper's loop (1 thread):     %8.1f million steps/s/core (lanes: %.1f times)\n",
+	       sp / 1e6, sf / sp);
 	printf("results bit-identical:           %s\n",
 	       !memcmp(&fast, &ref, sizeof fast) && !memcmp(&fast, &two, sizeof fast) ? "yes" : "NO");
 	printf("default evaluate, 1 thread:      %8.3f s (%.3f s of CPU)\n", tf, cf);
