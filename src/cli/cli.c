@@ -1,5 +1,5 @@
-/* src/cli/cli.c: messages, option values and design loading shared by the
- * commands. */
+/* src/cli/cli.c: messages, option tables, option values and design loading
+ * shared by the commands. */
 #include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -90,6 +90,104 @@ int cli_finish_stdout(void)
 	return bad ? stdout_failed(0) : CLI_OK;
 }
 
+void cli_getopt_init(cli_getopt *g, const cli_opt *opts)
+{
+	size_t n = 0, k = 0;
+	g->shortopts[k++] = ':';
+	for (const cli_opt *o = opts; o->name || o->arg; o++) {
+		if (!o->name)
+			continue;
+		/* A table too long, or a letter that getopt_long would return
+		 * where the command expects the key, is the programmer's error. */
+		if (n == CLI_OPTS_MAX || (o->short_name && o->short_name != o->key)) {
+			fprintf(stderr, "plenum: internal error: the option table at --%s\n", o->name);
+			abort();
+		}
+		g->longopts[n++] = (struct option){o->name, o->arg ? required_argument : no_argument, NULL,
+		                                   o->key};
+		if (o->short_name) {
+			g->shortopts[k++] = o->short_name;
+			if (o->arg)
+				g->shortopts[k++] = ':';
+		}
+	}
+	g->longopts[n] = (struct option){NULL, 0, NULL, 0};
+	g->shortopts[k] = '\0';
+}
+
+int cli_opt_error(const char *cmd, int c, char **argv)
+{
+	if (c != ':')
+		return cli_usage(cmd, "unknown option '%s'", argv[optind - 1]);
+	/* The message main gave when it took --svg-origin out of every
+	 * command's arguments itself. */
+	if (optopt == CLI_KEY_SVG_ORIGIN)
+		return cli_usage(cmd, "--svg-origin needs a value X,Y");
+	return cli_usage(cmd, "%s needs a value", argv[optind - 1]);
+}
+
+/* Prints text from column col, the cursor being at column pos, in words
+ * wrapped at CLI_HELP_WIDTH; the spaces between two words on one line are
+ * those of text. */
+static void wrap(FILE *f, const char *text, int pos, int col)
+{
+	int fresh = 1; /* no word on this line yet */
+	const char *p = text;
+	while (*p) {
+		const char *gap = p;
+		while (*p == ' ')
+			p++;
+		const char *word = p;
+		while (*p && *p != ' ')
+			p++;
+		int gl = (int)(word - gap), wl = (int)(p - word);
+		if (!wl)
+			break;
+		if (!fresh && pos + gl + wl > CLI_HELP_WIDTH) {
+			fputc('\n', f);
+			pos = 0;
+			fresh = 1;
+		}
+		if (fresh) {
+			fprintf(f, "%*s", col - pos, "");
+			pos = col;
+		} else {
+			fprintf(f, "%.*s", gl, gap);
+			pos += gl;
+		}
+		fprintf(f, "%.*s", wl, word);
+		pos += wl;
+		fresh = 0;
+	}
+	fputc('\n', f);
+}
+
+void cli_opt_print(FILE *f, const cli_opt *o, int col, const char *help)
+{
+	int pos;
+	if (!help && !(help = o->help))
+		return;
+	if (!o->name)
+		pos = fprintf(f, "  %s", o->arg);
+	else if (o->short_name)
+		pos = fprintf(f, "  -%c, --%s%s%s", o->short_name, o->name, o->arg ? " " : "",
+		              o->arg ? o->arg : "");
+	else
+		pos = fprintf(f, "  --%s%s%s", o->name, o->arg ? " " : "", o->arg ? o->arg : "");
+	if (pos + 2 > col) {
+		fputc('\n', f);
+		pos = 0;
+	}
+	wrap(f, help, pos, col);
+}
+
+void cli_opt_help(FILE *f, const cli_opt *opts, int col, cli_help_fill fill)
+{
+	char buf[1024];
+	for (const cli_opt *o = opts; o->name || o->arg; o++)
+		cli_opt_print(f, o, col, fill ? fill(o, buf, sizeof buf) : NULL);
+}
+
 int cli_stderr_is_tty(void)
 {
 	return isatty(STDERR_FILENO);
@@ -178,20 +276,6 @@ int cli_drill_option(const char *cmd, int is_max, const char *text, cli_drill_ch
 	}
 	c->max_drills = (int)k;
 	return CLI_OK;
-}
-
-void cli_drills_help(int col)
-{
-	static const char *const lines[][2] = {
-		{"--drills LIST", "the drills you own, which holes may take: number"},
-		{"", "drills and metric drills in 0.1 mm steps, listed or"},
-		{"", "as ranges, e.g. #40,#35,#30,#25 or #40-#25 or"},
-		{"", "2.0mm-3.5mm (default: the design's list)"},
-		{"--max-drills K", "at most K distinct drills in the layout, each a tool"},
-		{"", "change (default: the design's, else no limit)"},
-	};
-	for (size_t i = 0; i < sizeof lines / sizeof *lines; i++)
-		printf("  %-*s%s\n", col - 2, lines[i][0], lines[i][1]);
 }
 
 void cli_apply_drills(const cli_drill_choice *c, plenum_design *d)

@@ -1,9 +1,12 @@
 /* src/cli/cli.h: what the commands share: messages, exit statuses, option
- * parsing of quantities, loading designs.  Only the CLI prints. */
+ * tables, option parsing of quantities, loading designs.  Only the CLI
+ * prints. */
 #ifndef PLENUM_CLI_H
 #define PLENUM_CLI_H
 
+#include <getopt.h>
 #include <stdint.h>
+#include <stdio.h>
 #include "plenum.h"
 
 /* Exit statuses of the command-line contract. */
@@ -14,6 +17,86 @@ typedef struct {
 	int (*run)(int argc, char **argv); /* argv[0] is the command name */
 	const char *summary;
 } cli_command;
+
+/* One option of a command, in the manner of libgit2's cli_opt_spec: each
+ * command declares one table of them, ended by {0}, from which both
+ * getopt_long's arguments (cli_getopt_init) and the options of its --help
+ * (cli_opt_help) are made.  Options several commands take are the shared
+ * entries CLI_OPT_* below. */
+typedef struct {
+	const char *name;  /* --name; NULL for a positional argument, listed in --help only */
+	char short_name;   /* -x as well, or 0; its key must be the same letter */
+	const char *arg;   /* its value in --help ("FILE"); NULL for a flag that takes none */
+	int key;           /* what getopt_long returns for it */
+	const char *help;  /* one paragraph, wrapped by cli_opt_help; NULL: accepted, not listed */
+} cli_opt;
+
+/* The keys of the shared entries, clear of the letters and the 256 up that
+ * commands give their own options. */
+enum {
+	CLI_KEY_SVG_ORIGIN = 1024, CLI_KEY_FORMAT, CLI_KEY_SEED, CLI_KEY_THREADS, CLI_KEY_RELEASES,
+	CLI_KEY_DURATION, CLI_KEY_DT, CLI_KEY_MODEL, CLI_KEY_PRESSURE, CLI_KEY_QUIET, CLI_KEY_DRILLS,
+	CLI_KEY_MAX_DRILLS
+};
+
+/* Entries that mean the same in every command that takes them. */
+#define CLI_OPT_HELP {"help", 'h', NULL, 'h', "show this help"}
+#define CLI_OPT_QUIET {"quiet", 0, NULL, CLI_KEY_QUIET, "no progress line"}
+/* --svg-origin: the page point of an .svg layout that becomes the sheet centre. */
+#define CLI_OPT_SVG_ORIGIN                                                                  \
+	{"svg-origin", 0, "X,Y", CLI_KEY_SVG_ORIGIN,                                        \
+	 "for any command that reads an .svg layout: the page point (e.g. 114.3mm,114.3mm "  \
+	 "from the page's top left) that is the sheet centre; default: the centre of a "      \
+	 "rectangle with id or label \"sheet\", else of the page"}
+/* --drills and --max-drills, parsed by cli_drill_option. */
+#define CLI_OPT_DRILLS                                                                      \
+	{"drills", 0, "LIST", CLI_KEY_DRILLS,                                                 \
+	 "the drills you own, which holes may take: number drills and metric drills in "      \
+	 "0.1 mm steps, listed or as ranges, e.g. #40,#35,#30,#25 or #40-#25 or 2.0mm-3.5mm " \
+	 "(default: the design's list)"},                                                     \
+	{"max-drills", 0, "K", CLI_KEY_MAX_DRILLS,                                            \
+	 "at most K distinct drills in the layout, each a tool change (default: the "         \
+	 "design's, else no limit)"}
+#define CLI_OPT_MODEL                                                                       \
+	{"model", 0, "NAME", CLI_KEY_MODEL, "physical (default) or paper (the paper's program)"}
+/* Entries whose name, value and key are shared but whose text says what
+ * they mean to the command. */
+#define CLI_OPT_OUTPUT(arg, help) {"output", 'o', arg, 'o', help}
+#define CLI_OPT_FORMAT(arg, help) {"format", 0, arg, CLI_KEY_FORMAT, help}
+#define CLI_OPT_SEED(help) {"seed", 0, "N", CLI_KEY_SEED, help}
+#define CLI_OPT_THREADS(help) {"threads", 0, "N", CLI_KEY_THREADS, help}
+#define CLI_OPT_RELEASES(help) {"releases", 0, "K", CLI_KEY_RELEASES, help}
+#define CLI_OPT_DURATION(help) {"duration", 0, "DUR", CLI_KEY_DURATION, help}
+#define CLI_OPT_DT(help) {"dt", 0, "DUR", CLI_KEY_DT, help}
+#define CLI_OPT_PRESSURE(help) {"pressure", 0, "P", CLI_KEY_PRESSURE, help}
+
+/* getopt_long's arguments for a table: ':' first, so that a missing value
+ * comes back as ':'.  Commands still reset optind and opterr themselves. */
+#define CLI_OPTS_MAX 40
+typedef struct {
+	struct option longopts[CLI_OPTS_MAX + 1];
+	char shortopts[2 * CLI_OPTS_MAX + 2];
+} cli_getopt;
+void cli_getopt_init(cli_getopt *g, const cli_opt *opts);
+/* The usage error for what getopt_long returned and no case took: ':' (a
+ * value missing), '?' (an unknown option, or a value given to a flag).
+ * Returns CLI_USAGE. */
+int cli_opt_error(const char *cmd, int c, char **argv);
+
+/* The width of --help: no line is longer. */
+#define CLI_HELP_WIDTH 80
+/* Gives an entry's help text the values known only when --help runs (a
+ * default of the library, the number of cores): writes it into buf and
+ * returns buf, or returns NULL to print the table's text as it stands. */
+typedef const char *(*cli_help_fill)(const cli_opt *o, char *buf, size_t n);
+/* Prints the listed entries of opts to f as --help does: "  -o, --output FILE"
+ * and the help from column col, wrapped at CLI_HELP_WIDTH; the help starts
+ * on a line of its own when the names reach within 2 columns of col.  fill
+ * may be NULL. */
+void cli_opt_help(FILE *f, const cli_opt *opts, int col, cli_help_fill fill);
+/* One entry the same way, with help as its text (NULL: the table's; an
+ * entry with neither is not listed). */
+void cli_opt_print(FILE *f, const cli_opt *o, int col, const char *help);
 
 /* "plenum: message" on stderr. */
 void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
@@ -56,9 +139,6 @@ typedef struct {
 	int max_drills; /* 0: not given */
 } cli_drill_choice;
 #define CLI_DRILL_CHOICE_INIT {.has_drills = 0, .drills = {.count = 0}, .max_drills = 0}
-/* Prints the help lines of --drills and --max-drills, their text starting
- * at column col as the command's other options do. */
-void cli_drills_help(int col);
 /* Parses --drills (is_max 0) or --max-drills (1) into c.  Returns CLI_OK,
  * CLI_FAIL for an unknown drill or a count of 0 (the message printed), or
  * CLI_USAGE for a count that is no number. */

@@ -8,6 +8,16 @@
 #include <string.h>
 #include "cli.h"
 
+static const cli_opt opts[] = {
+	{"drill", 0, "DRILL", 'D', "the open hole's number drill, for example '#32'"},
+	CLI_OPT_PRESSURE("the manometer's reading above ambient (Pa, kPa, mmH2O, inH2O), for "
+	                 "example 13mmH2O"),
+	{"deflection", 0, "D", 'd', "rest point to where the tip settles (mm, in, ...)"},
+	{"halving", 0, "N", 'n', "full swings for the amplitude to halve, air off"},
+	CLI_OPT_OUTPUT("OUT", "the calibrated design (.xml; - for standard output)"),
+	CLI_OPT_HELP,
+	{0}};
+
 static void help(void)
 {
 	printf("usage: plenum calibrate DESIGN --drill DRILL --pressure P --deflection D\n"
@@ -20,14 +30,9 @@ static void help(void)
 	       "water manometer) the tip settles at distance D from the hole.  The spring\n"
 	       "balances the jet there, k D = C A P, which gives the jet coefficient C.\n\n"
 	       "Ring-down: with the air off, the swing's amplitude halves in N full swings;\n"
-	       "the quality factor is then Q = sqrt((pi N / ln 2)^2 + 1/4).\n\n"
-	       "  --drill DRILL      the open hole's number drill, for example '#32'\n"
-	       "  --pressure P       the manometer's reading above ambient (Pa, kPa, mmH2O,\n"
-	       "                     inH2O), for example 13mmH2O\n"
-	       "  --deflection D     rest point to where the tip settles (mm, in, ...)\n"
-	       "  --halving N        full swings for the amplitude to halve, air off\n"
-	       "  -o, --output OUT   the calibrated design (.xml; - for standard output)\n\n"
-	       "A deflection the model cannot produce (at or beyond the cone radius, or one\n"
+	       "the quality factor is then Q = sqrt((pi N / ln 2)^2 + 1/4).\n\n");
+	cli_opt_help(stdout, opts, 21, NULL);
+	printf("\nA deflection the model cannot produce (at or beyond the cone radius, or one\n"
 	       "that needs more than the jet's whole momentum flux) is refused with the\n"
 	       "reason.  Exit status: 0 when written, 1 when the design or a measurement is\n"
 	       "at fault, 2 for a usage error.\n");
@@ -35,27 +40,21 @@ static void help(void)
 
 int cmd_calibrate(int argc, char **argv)
 {
-	static const struct option opts[] = {
-		{"drill", required_argument, NULL, 'D'},
-		{"pressure", required_argument, NULL, 'p'},
-		{"deflection", required_argument, NULL, 'd'},
-		{"halving", required_argument, NULL, 'n'},
-		{"output", required_argument, NULL, 'o'},
-		{"help", no_argument, NULL, 'h'},
-		{NULL, 0, NULL, 0}};
 	plenum_calibration cal = {0};
 	int have_drill = 0, have_p = 0, have_d = 0, c;
 	const char *out = NULL;
+	cli_getopt g;
+	cli_getopt_init(&g, opts);
 	optind = 1;
 	opterr = 0;
-	while ((c = getopt_long(argc, argv, ":o:h", opts, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
 		switch (c) {
 		case 'D':
 			if (plenum_drill_parse(&cal.drill, optarg) < 0)
 				return cli_usage("calibrate", "--drill: %s", plenum_error_message());
 			have_drill = 1;
 			break;
-		case 'p':
+		case CLI_KEY_PRESSURE:
 			if (cli_pressure("calibrate", optarg, &cal.pressure))
 				return CLI_USAGE;
 			have_p = 1;
@@ -73,8 +72,7 @@ int cmd_calibrate(int argc, char **argv)
 			break;
 		case 'o': out = optarg; break;
 		case 'h': help(); return CLI_OK;
-		case ':': return cli_usage("calibrate", "%s needs a value", argv[optind - 1]);
-		default: return cli_usage("calibrate", "unknown option '%s'", argv[optind - 1]);
+		default: return cli_opt_error("calibrate", c, argv);
 		}
 	}
 	if (optind >= argc)

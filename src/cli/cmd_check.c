@@ -8,6 +8,10 @@
 
 #define SHOWN 50
 
+static const cli_opt opts[] = {
+	CLI_OPT_HELP,
+	{0}};
+
 static void help(void)
 {
 	printf("usage: plenum check DESIGN...\n\n"
@@ -16,24 +20,23 @@ static void help(void)
 	       "allowed range, and parameters that make physical sense.  Prints each\n"
 	       "violation on its own line (the first %d per design, then how many more).\n"
 	       "For a flow-fed design it prints the plenum pressure the holes leave.\n\n"
-	       "`plenum --help` describes --svg-origin for .svg layouts.\n\n"
-	       "Exit status: 0 when every design is valid, 1 otherwise.\n", SHOWN);
+	       "`plenum --help` describes --svg-origin for .svg layouts.\n\n", SHOWN);
+	cli_opt_help(stdout, opts, 22, NULL);
+	printf("\nExit status: 0 when every design is valid, 1 otherwise.\n");
 }
 
 int cmd_check(int argc, char **argv)
 {
-	static const struct option opts[] = {
-		{"help", no_argument, NULL, 'h'},
-		{NULL, 0, NULL, 0}};
 	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	int c;
+	cli_getopt g;
+	cli_getopt_init(&g, opts);
 	optind = 1;
 	opterr = 0;
-	while ((c = getopt_long(argc, argv, ":h", opts, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
 		switch (c) {
 		case 'h': help(); return CLI_OK;
-		case ':': return cli_usage("check", "%s needs a value", argv[optind - 1]);
-		default: return cli_usage("check", "unknown option '%s'", argv[optind - 1]);
+		default: return cli_opt_error("check", c, argv);
 		}
 	}
 	if (optind >= argc)

@@ -5,43 +5,44 @@
 #include <string.h>
 #include "cli.h"
 
+static const cli_opt opts[] = {
+	CLI_OPT_OUTPUT("OUT", "where to write the design (.xml or .tsv; - for standard output)"),
+	CLI_OPT_FORMAT("FMT", "xml or tsv"),
+	{"base", 0, "DESIGN", 'b', "for .tsv and .svg input, which carry only holes: take the sheet, "
+	                           "region, spacing, drills and physics from DESIGN"},
+	CLI_OPT_HELP,
+	{0}};
+
 static void help(void)
 {
 	printf("usage: plenum convert IN -o OUT [--format xml|tsv] [--base DESIGN]\n\n"
 	       "Reads a design (.xml, the paper's .tsv hole file, or an .svg layout) and\n"
 	       "writes it as .xml or .tsv, chosen by OUT's extension or --format.\n"
-	       "-o - writes to standard output (XML unless --format says otherwise).\n\n"
-	       "  --format FMT       xml or tsv\n"
-	       "  --base DESIGN      for .tsv and .svg input, which carry only holes: take the\n"
-	       "                     sheet, region, spacing, drills and physics from DESIGN\n"
-	       "\n`plenum --help` describes --svg-origin for .svg layouts.\n");
+	       "-o - writes to standard output (XML unless --format says otherwise).\n\n");
+	cli_opt_help(stdout, opts, 21, NULL);
+	printf("\n`plenum --help` describes --svg-origin for .svg layouts.\n");
 }
 
 int cmd_convert(int argc, char **argv)
 {
-	static const struct option opts[] = {
-		{"output", required_argument, NULL, 'o'},
-		{"format", required_argument, NULL, 'f'},
-		{"base", required_argument, NULL, 'b'},
-		{"help", no_argument, NULL, 'h'},
-		{NULL, 0, NULL, 0}};
 	const char *out = NULL, *base = NULL;
 	plenum_format fmt = PLENUM_FORMAT_AUTO;
 	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	int c;
+	cli_getopt g;
+	cli_getopt_init(&g, opts);
 	optind = 1;
 	opterr = 0;
-	while ((c = getopt_long(argc, argv, ":o:h", opts, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
 		switch (c) {
 		case 'o': out = optarg; break;
-		case 'f':
+		case CLI_KEY_FORMAT:
 			if (plenum_format_from_string(&fmt, optarg) < 0 || fmt == PLENUM_FORMAT_SVG)
 				return cli_usage("convert", "--format: use xml or tsv");
 			break;
 		case 'b': base = optarg; break;
 		case 'h': help(); return CLI_OK;
-		case ':': return cli_usage("convert", "%s needs a value", argv[optind - 1]);
-		default: return cli_usage("convert", "unknown option '%s'", argv[optind - 1]);
+		default: return cli_opt_error("convert", c, argv);
 		}
 	}
 	if (optind >= argc)

@@ -7,6 +7,47 @@
 #include <string.h>
 #include "cli.h"
 
+static const cli_opt opts[] = {
+	CLI_OPT_RELEASES("release points per design (default %u)"),
+	CLI_OPT_DURATION("simulated time per release (default %gs)"),
+	CLI_OPT_DT("integration step (default %gms; 50ms for --model paper)"),
+	CLI_OPT_SEED("release-set seed (default %u)"),
+	{"stream", 0, "N", 'S', "release-set stream: another N gives an independent set of release "
+	                        "points for the same seed (default 0)"},
+	CLI_OPT_THREADS("threads, each taking batches of four releases (default: the number of "
+	                "cores, %u here); results do not depend on it"),
+	CLI_OPT_MODEL,
+	{"reference", 0, NULL, 'r', "integrate through the plain scalar loop over every hole "
+	                            "(slower; the results are bit-identical)"},
+	CLI_OPT_PRESSURE("score at this one setting, above ambient (Pa, kPa, mmH2O or inH2O) "
+	                 "instead of over the valve curve"),
+	{"tolerances", 0, NULL, 'T', "also score 16 devices built within the builder's errors "
+	                             "(holes +-0.2mm, length +-2%, cone radius +-2mm, discharge "
+	                             "0.6-0.8, mass +-10%), each at its own best setting, and "
+	                             "report the spread of J"},
+	{"baseline", 0, "N", 'B', "also score N random layouts with the design's hole count, "
+	                          "region, spacing and drill range, on the same releases, and "
+	                          "report the design's percentile among them and their median"},
+	{"baseline-seed", 0, "S", 'b', "random layout k of the baseline is the one that `plenum "
+	                               "random --base DESIGN -n COUNT --seed S+k` writes (default 1)"},
+	{"json", 0, NULL, 'J', "one JSON object per design, one a line"},
+	CLI_OPT_HELP,
+	{0}};
+
+/* The defaults of the library and the machine's cores, as --help states them. */
+static const char *help_fill(const cli_opt *o, char *buf, size_t n)
+{
+	switch (o->key) {
+	case CLI_KEY_RELEASES: snprintf(buf, n, o->help, PLENUM_EVAL_RELEASES); break;
+	case CLI_KEY_DURATION: snprintf(buf, n, o->help, PLENUM_EVAL_DURATION); break;
+	case CLI_KEY_DT: snprintf(buf, n, o->help, PLENUM_EVAL_DT * 1e3); break;
+	case CLI_KEY_SEED: snprintf(buf, n, o->help, PLENUM_EVAL_SEED); break;
+	case CLI_KEY_THREADS: snprintf(buf, n, o->help, plenum_cpu_count()); break;
+	default: return NULL;
+	}
+	return buf;
+}
+
 static void help(void)
 {
 	printf("usage: plenum evaluate DESIGN... [--releases K] [--duration DUR] [--dt DUR]\n"
@@ -23,36 +64,11 @@ static void help(void)
 	       "either side of it; that setting is recommended, in Pa and mm of water.\n"
 	       "Also reports the visits' entropy, the mean Lyapunov exponent, the 0-1\n"
 	       "test's K, the chaotic and free-swing fractions, kappa (jet over spring at\n"
-	       "one cone radius) and whether the design is calibrated.\n\n"
-	       "  --releases K     release points per design (default %u)\n"
-	       "  --duration DUR   simulated time per release (default %gs)\n"
-	       "  --dt DUR         integration step (default %gms; 50ms for --model paper)\n"
-	       "  --seed N         release-set seed (default %u)\n"
-	       "  --stream N       release-set stream: another N gives an independent set\n"
-	       "                   of release points for the same seed (default 0)\n"
-	       "  --threads N      threads, each taking batches of four releases (default:\n"
-	       "                   the number of cores, %u here); results do not depend on it\n"
-	       "  --model NAME     physical (default) or paper (the paper's program)\n"
-	       "  --reference      integrate through the plain scalar loop over every hole\n"
-	       "                   (slower; the results are bit-identical)\n"
-	       "  --pressure P     score at this one setting, above ambient (Pa, kPa,\n"
-	       "                   mmH2O or inH2O) instead of over the valve curve\n"
-	       "  --tolerances     also score 16 devices built within the builder's errors\n"
-	       "                   (holes +-0.2mm, length +-2%%, cone radius +-2mm, discharge\n"
-	       "                   0.6-0.8, mass +-10%%), each at its own best setting, and\n"
-	       "                   report the spread of J\n"
-	       "  --baseline N     also score N random layouts with the design's hole count,\n"
-	       "                   region, spacing and drill range, on the same releases, and\n"
-	       "                   report the design's percentile among them and their median\n"
-	       "  --baseline-seed S  random layout k of the baseline is the one that\n"
-	       "                   `plenum random --base DESIGN -n COUNT --seed S+k` writes\n"
-	       "                   (default 1)\n"
-	       "  --json           one JSON object per design, one a line\n\n"
-	       "An invalid design (for example two holes too close) is still scored and\n"
+	       "one cone radius) and whether the design is calibrated.\n\n");
+	cli_opt_help(stdout, opts, 19, help_fill);
+	printf("\nAn invalid design (for example two holes too close) is still scored and\n"
 	       "reported invalid.  Exit status: 0 when every design is valid and scored,\n"
-	       "1 when one is invalid or cannot be read, 2 for a usage error.\n",
-	       PLENUM_EVAL_RELEASES, PLENUM_EVAL_DURATION, PLENUM_EVAL_DT * 1e3, PLENUM_EVAL_SEED,
-	       plenum_cpu_count());
+	       "1 when one is invalid or cannot be read, 2 for a usage error.\n");
 }
 
 static void json_string(const char *s)
@@ -299,52 +315,38 @@ static void print_table(const report *p, int first)
 
 int cmd_evaluate(int argc, char **argv)
 {
-	static const struct option opts[] = {
-		{"releases", required_argument, NULL, 'k'},
-		{"duration", required_argument, NULL, 'd'},
-		{"dt", required_argument, NULL, 't'},
-		{"seed", required_argument, NULL, 's'},
-		{"stream", required_argument, NULL, 'S'},
-		{"threads", required_argument, NULL, 'j'},
-		{"model", required_argument, NULL, 'm'},
-		{"reference", no_argument, NULL, 'r'},
-		{"json", no_argument, NULL, 'J'},
-		{"baseline", required_argument, NULL, 'B'},
-		{"baseline-seed", required_argument, NULL, 'b'},
-		{"pressure", required_argument, NULL, 'p'},
-		{"tolerances", no_argument, NULL, 'T'},
-		{"help", no_argument, NULL, 'h'},
-		{NULL, 0, NULL, 0}};
 	plenum_eval_options eo = PLENUM_EVAL_OPTIONS_INIT;
 	int json = 0, have_dt = 0, tolerances = 0, c;
 	unsigned nbase = 0;
 	uint64_t base_seed = 1;
 	unsigned long long v;
+	cli_getopt g;
+	cli_getopt_init(&g, opts);
 	optind = 1;
 	opterr = 0;
-	while ((c = getopt_long(argc, argv, ":h", opts, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
 		switch (c) {
-		case 'k':
+		case CLI_KEY_RELEASES:
 			if (cli_uint("evaluate", "--releases", optarg, 1000000, &v))
 				return CLI_USAGE;
 			if (v == 0)
 				return cli_usage("evaluate", "--releases must be at least 1");
 			eo.releases = (unsigned)v;
 			break;
-		case 'd':
+		case CLI_KEY_DURATION:
 			if (cli_qty("evaluate", "--duration", optarg, PLENUM_QTY_DURATION, &eo.duration))
 				return CLI_USAGE;
 			if (!(eo.duration >= 10.0))
 				return cli_usage("evaluate", "--duration must be at least 10s");
 			break;
-		case 't':
+		case CLI_KEY_DT:
 			if (cli_qty("evaluate", "--dt", optarg, PLENUM_QTY_DURATION, &eo.dt))
 				return CLI_USAGE;
 			if (!(eo.dt > 0.0) || eo.dt > 0.1)
 				return cli_usage("evaluate", "--dt must be positive and at most 100ms");
 			have_dt = 1;
 			break;
-		case 's':
+		case CLI_KEY_SEED:
 			if (cli_seed("evaluate", optarg, &eo.seed))
 				return CLI_USAGE;
 			break;
@@ -353,19 +355,19 @@ int cmd_evaluate(int argc, char **argv)
 				return CLI_USAGE;
 			eo.stream = (uint64_t)v;
 			break;
-		case 'j':
+		case CLI_KEY_THREADS:
 			if (cli_uint("evaluate", "--threads", optarg, 256, &v))
 				return CLI_USAGE;
 			if (v == 0)
 				return cli_usage("evaluate", "--threads must be at least 1");
 			eo.threads = (unsigned)v;
 			break;
-		case 'm':
+		case CLI_KEY_MODEL:
 			if (plenum_model_kind_from_string(&eo.model, optarg) < 0)
 				return cli_usage("evaluate", "--model: %s", plenum_error_message());
 			break;
 		case 'r': eo.reference = 1; break;
-		case 'p':
+		case CLI_KEY_PRESSURE:
 			if (cli_pressure("evaluate", optarg, &eo.pressure))
 				return CLI_USAGE;
 			break;
@@ -383,8 +385,7 @@ int cmd_evaluate(int argc, char **argv)
 				return CLI_USAGE;
 			break;
 		case 'h': help(); return CLI_OK;
-		case ':': return cli_usage("evaluate", "%s needs a value", argv[optind - 1]);
-		default: return cli_usage("evaluate", "unknown option '%s'", argv[optind - 1]);
+		default: return cli_opt_error("evaluate", c, argv);
 		}
 	}
 	if (optind >= argc)

@@ -6,6 +6,19 @@
 #include "cli.h"
 #include "plenum/export.h"
 
+enum { OPT_ORIGIN = 256, OPT_UNITS };
+
+static const cli_opt opts[] = {
+	CLI_OPT_OUTPUT("FILE", "where to write (\"-\" for standard output); required"),
+	CLI_OPT_FORMAT("F", "dxf, excellon, svg or csv; default from FILE's extension"),
+	{"origin", 0, "O", OPT_ORIGIN, "the point that becomes 0,0 in the DXF, Excellon and CSV: "
+	                               "center (the sheet centre, the design's frame; default), "
+	                               "corner (the sheet's lower-left corner) or X,Y of the "
+	                               "design frame with units (-4.5in,-4.5in); never mirrored"},
+	{"units", 0, "U", OPT_UNITS, "Excellon: mm (METRIC, default) or in (INCH)"},
+	CLI_OPT_HELP,
+	{0}};
+
 static void help(void)
 {
 	printf("usage: plenum export DESIGN -o OUT.dxf|OUT.drl|OUT.svg|OUT.csv [OPTIONS]\n\n"
@@ -19,40 +32,25 @@ static void help(void)
 	       "  .svg   the sheet at 1:1 in mm with one <circle id=\"hole-N\"> per hole on\n"
 	       "         one Inkscape layer per drill; plenum reads it back as the design\n"
 	       "  .csv   number, id, x and y in mm and in, drill, diameter in mm and in\n\n"
-	       "Options:\n"
-	       "  -o, --output FILE   where to write (\"-\" for standard output); required\n"
-	       "  --format F          dxf, excellon, svg or csv; default from FILE's extension\n"
-	       "  --origin O          the point that becomes 0,0 in the DXF, Excellon and CSV:\n"
-	       "                      center (the sheet centre, the design's frame; default),\n"
-	       "                      corner (the sheet's lower-left corner) or X,Y of the\n"
-	       "                      design frame with units (-4.5in,-4.5in); never mirrored\n"
-	       "  --units U           Excellon: mm (METRIC, default) or in (INCH)\n"
-	       "  -h, --help          show this help\n\n"
-	       "An invalid design is refused with its violations (exit 1), writing nothing.\n");
+	       "Options:\n");
+	cli_opt_help(stdout, opts, 22, NULL);
+	printf("\nAn invalid design is refused with its violations (exit 1), writing nothing.\n");
 }
-
-enum { OPT_FORMAT = 256, OPT_ORIGIN, OPT_UNITS };
 
 int cmd_export(int argc, char **argv)
 {
-	static const struct option longopts[] = {
-		{"output", required_argument, NULL, 'o'},
-		{"format", required_argument, NULL, OPT_FORMAT},
-		{"origin", required_argument, NULL, OPT_ORIGIN},
-		{"units", required_argument, NULL, OPT_UNITS},
-		{"help", no_argument, NULL, 'h'},
-		{NULL, 0, NULL, 0}
-	};
 	const char *cmd = "export", *output = NULL, *origin = "center";
 	plenum_export_options o = PLENUM_EXPORT_OPTIONS_INIT;
 	int have_format = 0, have_units = 0, c;
+	cli_getopt g;
+	cli_getopt_init(&g, opts);
 	optind = 1;
 	opterr = 0;
-	while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
 		switch (c) {
 		case 'o': output = optarg; break;
 		case 'h': help(); return CLI_OK;
-		case OPT_FORMAT:
+		case CLI_KEY_FORMAT:
 			if (plenum_export_format_from_string(&o.format, optarg) < 0)
 				return cli_usage(cmd, "--format: %s", plenum_error_message());
 			have_format = 1;
@@ -67,8 +65,7 @@ int cmd_export(int argc, char **argv)
 				return cli_usage(cmd, "--units: use mm or in");
 			have_units = 1;
 			break;
-		case ':': return cli_usage(cmd, "%s needs a value", argv[optind - 1]);
-		default: return cli_usage(cmd, "unknown option '%s'", argv[optind - 1]);
+		default: return cli_opt_error(cmd, c, argv);
 		}
 	}
 	if (optind >= argc)

@@ -9,6 +9,69 @@
 #include "cli.h"
 #include "plenum/gcode.h"
 
+enum {
+	OPT_DIALECT = 256, OPT_UNITS, OPT_ORIGIN, OPT_THICKNESS, OPT_DEPTH, OPT_BREAK,
+	OPT_SAFE, OPT_RETRACT, OPT_CHANGE, OPT_PECK, OPT_MATERIAL, OPT_RPM, OPT_FEED, OPT_NO_M6,
+	OPT_KEEP_M6, OPT_SPLIT, OPT_NO_SPLIT, OPT_TOOL_LENGTH, OPT_TOOL_TABLE, OPT_PARK,
+	OPT_PARK_Z, OPT_PARK_XY, OPT_COOLANT, OPT_EXIT_FEED, OPT_SPOT, OPT_RAPID
+};
+
+static const cli_opt opts[] = {
+	CLI_OPT_OUTPUT("FILE", "the program (\"-\" for standard output, one program only); "
+	                       "required"),
+	{"dialect", 0, "D", OPT_DIALECT, "linuxcnc (G81/G83 cycles, M6, G43, MSG prompts), grbl "
+	                                 "(plain G0/G1 moves, no M6) or generic (plain moves, "
+	                                 "M6); default linuxcnc"},
+	{"tool-length", 0, "T", OPT_TOOL_LENGTH, "touch-off: Z0 set on the stock top with each "
+	                                         "drill (default); same: every drill at one "
+	                                         "stick-out, Z0 set once, tool changes inside "
+	                                         "one program"},
+	{"split", 0, NULL, OPT_SPLIT, "one program per tool, whatever the tool lengths"},
+	{"no-split", 0, NULL, OPT_NO_SPLIT, "one program (needs --tool-length same, or M6 that "
+	                                    "the sender handles: --keep-m6, generic)"},
+	{"keep-m6", 0, NULL, OPT_KEEP_M6, "grbl: T<n> M6 for a sender that handles it (bCNC, "
+	                                  "CNCjs, grblHAL) instead of M0"},
+	{"no-m6", 0, NULL, OPT_NO_M6, "linuxcnc, generic: M0 pauses instead of M6"},
+	{"tool-table", 0, "FILE", OPT_TOOL_TABLE, "also write the LinuxCNC tool table (tool.tbl) "
+	                                          "of the tools, in the program's units"},
+	{"park", 0, "P", OPT_PARK, "tool changes and the end: g53 (G53 G0 Z, machine "
+	                           "coordinates; default), g30 (the position stored with G30.1) "
+	                           "or work (--change-z above the stock)"},
+	{"park-z", 0, "LEN", OPT_PARK_Z, "machine Z of the g53 park; default -2mm, just below "
+	                                 "the top of travel of a homed machine"},
+	{"park-xy", 0, "X,Y", OPT_PARK_XY, "g53: also park at machine X,Y (lengths with units)"},
+	{"change-z", 0, "LEN", OPT_CHANGE, "park height above the stock for --park work; default "
+	                                   "25mm"},
+	{"units", 0, "U", OPT_UNITS, "mm (G21) or in (G20); default mm"},
+	{"origin", 0, "O", OPT_ORIGIN, "X0 Y0 at the sheet's center, its lower-left corner, or "
+	                               "the point X,Y of the design (lengths with units, "
+	                               "measured from the sheet centre); default center"},
+	{"thickness", 0, "LEN", OPT_THICKNESS, "stock thickness; default the design's sheet"},
+	{"depth", 0, "LEN", OPT_DEPTH, "depth below the top; default the thickness plus the "
+	                               "drill point (0.3 x diameter) plus the breakthrough"},
+	{"breakthrough", 0, "LEN", OPT_BREAK, "margin below the drill point; default 0.5mm"},
+	{"safe-z", 0, "LEN", OPT_SAFE, "height of rapids between holes; default 5mm"},
+	{"retract-z", 0, "LEN", OPT_RETRACT, "R plane, where feeding starts; default 2mm"},
+	{"peck", 0, "LEN|none", OPT_PECK, "peck drilling (G83 Q) with this step; default one "
+	                                  "drill diameter for polycarbonate, none for acrylic"},
+	{"coolant", 0, "C", OPT_COOLANT, "none, mist (M7) or flood (M8), on with the spindle, "
+	                                 "for an air blast; default flood for polycarbonate, "
+	                                 "none for acrylic"},
+	{"exit-feed", 0, "F", OPT_EXIT_FEED, "feed through the far face as a fraction (0.5 or "
+	                                     "50%) of the feed, from 0.5mm above it; default "
+	                                     "0.5, 1 for none"},
+	{"spot", 0, "DEPTH", OPT_SPOT, "a spot drill pass (T100, 1/8 in 90 deg) this deep at "
+	                               "every hole before the drills; default none"},
+	{"material", 0, "M", OPT_MATERIAL, "polycarbonate or acrylic, for speeds and feeds; "
+	                                   "default the design's sheet material"},
+	{"rpm", 0, "N", OPT_RPM, "spindle speed for every tool (rev/min); default from the "
+	                         "material's surface speed; warned when more than 2 x off it"},
+	{"feed", 0, "RATE", OPT_FEED, "plunge feed for every tool (120mm/min, 4in/min, 2mm/s); "
+	                              "default from the material's chip load"},
+	{"rapid-rate", 0, "RATE", OPT_RAPID, "rapid rate of the time estimate; default 1000mm/min"},
+	CLI_OPT_HELP,
+	{0}};
+
 static void help(void)
 {
 	printf("usage: plenum gcode DESIGN -o OUT.ngc [OPTIONS]\n\n"
@@ -23,75 +86,13 @@ static void help(void)
 	       "rising to the park height, says which drill to load and how to set Z0, and\n"
 	       "ends parked.\n\n"
 	       "Options:\n");
-	printf(
-	       "  -o, --output FILE      the program (\"-\" for standard output, one program\n"
-	       "                         only); required\n"
-	       "  --dialect D            linuxcnc (G81/G83 cycles, M6, G43, MSG prompts),\n"
-	       "                         grbl (plain G0/G1 moves, no M6) or generic (plain\n"
-	       "                         moves, M6); default linuxcnc\n"
-	       "  --tool-length T        touch-off: Z0 set on the stock top with each drill\n"
-	       "                         (default); same: every drill at one stick-out, Z0\n"
-	       "                         set once, tool changes inside one program\n"
-	       "  --split                one program per tool, whatever the tool lengths\n"
-	       "  --no-split             one program (needs --tool-length same, or M6 that\n"
-	       "                         the sender handles: --keep-m6, generic)\n"
-	       "  --keep-m6              grbl: T<n> M6 for a sender that handles it (bCNC,\n"
-	       "                         CNCjs, grblHAL) instead of M0\n"
-	       "  --no-m6                linuxcnc, generic: M0 pauses instead of M6\n"
-	       "  --tool-table FILE      also write the LinuxCNC tool table (tool.tbl) of\n"
-	       "                         the tools, in the program's units\n"
-	       "  --park P               tool changes and the end: g53 (G53 G0 Z, machine\n"
-	       "                         coordinates; default), g30 (the position stored\n"
-	       "                         with G30.1) or work (--change-z above the stock)\n"
-	       "  --park-z LEN           machine Z of the g53 park; default -2mm, just\n"
-	       "                         below the top of travel of a homed machine\n"
-	       "  --park-xy X,Y          g53: also park at machine X,Y (lengths with units)\n"
-	       "  --change-z LEN         park height above the stock for --park work;\n"
-	       "                         default 25mm\n"
-	       );
-	printf("  --units U              mm (G21) or in (G20); default mm\n"
-	       "  --origin O             X0 Y0 at the sheet's center, its lower-left corner,\n"
-	       "                         or the point X,Y of the design (lengths with units,\n"
-	       "                         measured from the sheet centre); default center\n"
-	       "  --thickness LEN        stock thickness; default the design's sheet\n"
-	       "  --depth LEN            depth below the top; default the thickness plus the\n"
-	       "                         drill point (0.3 x diameter) plus the breakthrough\n"
-	       "  --breakthrough LEN     margin below the drill point; default 0.5mm\n"
-	       "  --safe-z LEN           height of rapids between holes; default 5mm\n"
-	       "  --retract-z LEN        R plane, where feeding starts; default 2mm\n"
-	       "  --peck LEN|none        peck drilling (G83 Q) with this step; default one\n"
-	       "                         drill diameter for polycarbonate, none for acrylic\n"
-	       "  --coolant C            none, mist (M7) or flood (M8), on with the spindle,\n"
-	       "                         for an air blast; default flood for polycarbonate,\n"
-	       "                         none for acrylic\n"
-	       "  --exit-feed F          feed through the far face as a fraction (0.5 or\n"
-	       "                         50%%) of the feed, from 0.5mm above it; default 0.5,\n"
-	       "                         1 for none\n"
-	       "  --spot DEPTH           a spot drill pass (T100, 1/8 in 90 deg) this deep\n"
-	       "                         at every hole before the drills; default none\n"
-	       );
-	printf("  --material M           polycarbonate or acrylic, for speeds and feeds;\n"
-	       "                         default the design's sheet material\n"
-	       "  --rpm N                spindle speed for every tool (rev/min); default\n"
-	       "                         from the material's surface speed; warned when more\n"
-	       "                         than 2 x off it\n"
-	       "  --feed RATE            plunge feed for every tool (120mm/min, 4in/min,\n"
-	       "                         2mm/s); default from the material's chip load\n"
-	       "  --rapid-rate RATE      rapid rate of the time estimate; default 1000mm/min\n"
-	       "  -h, --help             show this help\n\n"
-	       "Refused (exit 1): safe or retract height at or below the stock top, a\n"
+	cli_opt_help(stdout, opts, 25, NULL);
+	printf("\nRefused (exit 1): safe or retract height at or below the stock top, a\n"
 	       "depth above 3 x the thickness, speeds or feeds outside 100-60000 rev/min\n"
 	       "and 1-5000 mm/min, a hole outside the sheet, an invalid design.\n"
 	       "The header and standard error give the rapid path length against the\n"
 	       "design's own order and the estimated time.\n");
 }
-
-enum {
-	OPT_DIALECT = 256, OPT_UNITS, OPT_ORIGIN, OPT_THICKNESS, OPT_DEPTH, OPT_BREAK,
-	OPT_SAFE, OPT_RETRACT, OPT_CHANGE, OPT_PECK, OPT_MATERIAL, OPT_RPM, OPT_FEED, OPT_NO_M6,
-	OPT_KEEP_M6, OPT_SPLIT, OPT_NO_SPLIT, OPT_TOOL_LENGTH, OPT_TOOL_TABLE, OPT_PARK,
-	OPT_PARK_Z, OPT_PARK_XY, OPT_COOLANT, OPT_EXIT_FEED, OPT_SPOT, OPT_RAPID
-};
 
 /* A length that must be positive: a non-positive one is bad input (exit 1). */
 static int positive(const char *opt, double v)
@@ -143,37 +144,6 @@ static char *part_name(const char *output, size_t k, size_t n, int tool)
 
 int cmd_gcode(int argc, char **argv)
 {
-	static const struct option longopts[] = {
-		{"output", required_argument, NULL, 'o'},
-		{"dialect", required_argument, NULL, OPT_DIALECT},
-		{"units", required_argument, NULL, OPT_UNITS},
-		{"origin", required_argument, NULL, OPT_ORIGIN},
-		{"thickness", required_argument, NULL, OPT_THICKNESS},
-		{"depth", required_argument, NULL, OPT_DEPTH},
-		{"breakthrough", required_argument, NULL, OPT_BREAK},
-		{"safe-z", required_argument, NULL, OPT_SAFE},
-		{"retract-z", required_argument, NULL, OPT_RETRACT},
-		{"change-z", required_argument, NULL, OPT_CHANGE},
-		{"peck", required_argument, NULL, OPT_PECK},
-		{"material", required_argument, NULL, OPT_MATERIAL},
-		{"rpm", required_argument, NULL, OPT_RPM},
-		{"feed", required_argument, NULL, OPT_FEED},
-		{"no-m6", no_argument, NULL, OPT_NO_M6},
-		{"keep-m6", no_argument, NULL, OPT_KEEP_M6},
-		{"split", no_argument, NULL, OPT_SPLIT},
-		{"no-split", no_argument, NULL, OPT_NO_SPLIT},
-		{"tool-length", required_argument, NULL, OPT_TOOL_LENGTH},
-		{"tool-table", required_argument, NULL, OPT_TOOL_TABLE},
-		{"park", required_argument, NULL, OPT_PARK},
-		{"park-z", required_argument, NULL, OPT_PARK_Z},
-		{"park-xy", required_argument, NULL, OPT_PARK_XY},
-		{"coolant", required_argument, NULL, OPT_COOLANT},
-		{"exit-feed", required_argument, NULL, OPT_EXIT_FEED},
-		{"spot", required_argument, NULL, OPT_SPOT},
-		{"rapid-rate", required_argument, NULL, OPT_RAPID},
-		{"help", no_argument, NULL, 'h'},
-		{NULL, 0, NULL, 0}
-	};
 	const char *cmd = "gcode", *output = NULL, *table_path = NULL;
 	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
 	plenum_design d;
@@ -184,9 +154,11 @@ int cmd_gcode(int argc, char **argv)
 	plenum_gcode_plan plan = PLENUM_GCODE_PLAN_INIT;
 	int loaded = 0, rc = CLI_OK, c, split = -1;
 	double v;
+	cli_getopt g;
+	cli_getopt_init(&g, opts);
 	optind = 1;
 	opterr = 0;
-	while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
 		switch (c) {
 		case 'o':
 			output = optarg;
@@ -314,10 +286,8 @@ int cmd_gcode(int argc, char **argv)
 		case OPT_TOOL_TABLE:
 			table_path = optarg;
 			break;
-		case ':':
-			return cli_usage(cmd, "%s needs a value", argv[optind - 1]);
 		default:
-			return cli_usage(cmd, "unknown option '%s'", argv[optind - 1]);
+			return cli_opt_error(cmd, c, argv);
 		}
 	}
 	if (optind != argc - 1)

@@ -14,6 +14,49 @@
 #define CHECKPOINT_S 30.0 /* s between writes of the best design so far */
 #define PROGRESS_S 0.2    /* s between updates of the progress line */
 
+static const cli_opt opts[] = {
+	{NULL, 0, "DESIGN", 0, "sheet, region, spacing, drill range and physics, and the start "
+	                       "layout when COUNT matches its holes (default " CLI_DEFAULT_DESIGN ")"},
+	{"count", 'n', "COUNT", 'n', "holes (default: the design's, or 20 if it has none; another "
+	                             "count starts from a seeded random layout)"},
+	{"algorithm", 0, "NAME", 'a', "the search (default %s):"},
+	{"evals", 0, "N", 'e', "budget of evaluations in all (default %d); an evaluation "
+	                       "simulates every release of one candidate"},
+	{"time", 0, "DUR", 't', "also stop after this long, e.g. 10min (default: none)"},
+	CLI_OPT_SEED("the search's seed (default 1): the same seed gives the same design, on any "
+	             "number of threads"),
+	CLI_OPT_THREADS("threads per evaluation, over releases (default: all cores)"),
+	CLI_OPT_RELEASES("releases per evaluation (default %d)"),
+	CLI_OPT_DURATION("simulated time per release (default %gs)"),
+	{"polish", 0, "NAME", 'p', "local algorithm of the polish and of MLSL's local searches: "
+	                           "sbplx, cobyla or bobyqa (default sbplx)"},
+	CLI_OPT_DRILLS,
+	{"log", 0, "FILE.tsv", 'l', "one line per evaluation: eval, J, best, seconds"},
+	{"resume", 0, "FILE", 'r', "continue from a design an earlier run wrote: its holes are the "
+	                           "start, its provenance gives the evaluations spent (counted in "
+	                           "--evals) and, unless given here, the algorithm, seed, releases "
+	                           "and duration"},
+	CLI_OPT_QUIET,
+	CLI_OPT_OUTPUT("OUT", "where to write the design; rewritten with the best so far at "
+	                      "least every 30 s"),
+	CLI_OPT_HELP,
+	{0}};
+
+/* The library's defaults, as --help states them. */
+static const char *help_fill(const cli_opt *o, char *buf, size_t n)
+{
+	switch (o->key) {
+	case 'a':
+		snprintf(buf, n, o->help, plenum_opt_algorithm_to_string(PLENUM_OPT_DEFAULT));
+		break;
+	case 'e': snprintf(buf, n, o->help, PLENUM_OPT_EVALUATIONS); break;
+	case CLI_KEY_RELEASES: snprintf(buf, n, o->help, PLENUM_EVAL_RELEASES); break;
+	case CLI_KEY_DURATION: snprintf(buf, n, o->help, PLENUM_EVAL_DURATION); break;
+	default: return NULL;
+	}
+	return buf;
+}
+
 static void help(void)
 {
 	printf("usage: plenum optimise [DESIGN] [-n COUNT] [--algorithm NAME] [--evals N]\n"
@@ -28,39 +71,16 @@ static void help(void)
 	       "duration.  Drills are relaxed to a continuous size index during the search,\n"
 	       "rounded to the allowed drills, then the positions are polished with\n"
 	       "the drills fixed.  Candidates that break the spacing or leave the region are\n"
-	       "never simulated.  The written design always passes `plenum check`.\n\n"
-	       "  DESIGN                 sheet, region, spacing, drill range and physics, and\n"
-	       "                         the start layout when COUNT matches its holes\n"
-	       "                         (default %s)\n"
-	       "  -n, --count COUNT      holes (default: the design's, or 20 if it has none;\n"
-	       "                         another count starts from a seeded random layout)\n"
-	       "  --algorithm NAME       the search (default %s):\n",
-	       CLI_DEFAULT_DESIGN, plenum_opt_algorithm_to_string(PLENUM_OPT_DEFAULT));
-	for (int a = 0; a < PLENUM_OPT_ALGORITHMS; a++)
-		printf("      %-10s %s\n", plenum_opt_algorithm_to_string((plenum_opt_algorithm)a),
-		       plenum_opt_algorithm_describe((plenum_opt_algorithm)a));
-	printf("  --evals N              budget of evaluations in all (default %d); an\n"
-	       "                         evaluation simulates every release of one candidate\n"
-	       "  --time DUR             also stop after this long, e.g. 10min (default: none)\n"
-	       "  --seed N               the search's seed (default 1): the same seed gives the\n"
-	       "                         same design, on any number of threads\n"
-	       "  --threads N            threads per evaluation, over releases (default: all\n"
-	       "                         cores)\n"
-	       "  --releases K           releases per evaluation (default %d)\n"
-	       "  --duration DUR         simulated time per release (default %gs)\n"
-	       "  --polish NAME          local algorithm of the polish and of MLSL's local\n"
-	       "                         searches: sbplx, cobyla or bobyqa (default sbplx)\n",
-	       PLENUM_OPT_EVALUATIONS, PLENUM_EVAL_RELEASES, PLENUM_EVAL_DURATION);
-	cli_drills_help(25);
-	printf("  --log FILE.tsv         one line per evaluation: eval, J, best, seconds\n"
-	       "  --resume FILE          continue from a design an earlier run wrote: its holes\n"
-	       "                         are the start, its provenance gives the evaluations\n"
-	       "                         spent (counted in --evals) and, unless given here, the\n"
-	       "                         algorithm, seed, releases and duration\n"
-	       "  --quiet                no progress line\n"
-	       "  -o, --output OUT       where to write the design; rewritten with the best so\n"
-	       "                         far at least every 30 s\n\n"
-	       "Every candidate is scored on one fixed release set (stream 0); the best is\n"
+	       "never simulated.  The written design always passes `plenum check`.\n\n");
+	char buf[256];
+	for (const cli_opt *o = opts; o->name || o->arg; o++) {
+		cli_opt_print(stdout, o, 25, help_fill(o, buf, sizeof buf));
+		if (o->key == 'a')
+			for (int a = 0; a < PLENUM_OPT_ALGORITHMS; a++)
+				printf("      %-10s %s\n", plenum_opt_algorithm_to_string((plenum_opt_algorithm)a),
+				       plenum_opt_algorithm_describe((plenum_opt_algorithm)a));
+	}
+	printf("\nEvery candidate is scored on one fixed release set (stream 0); the best is\n"
 	       "re-scored on a held-out set (stream 1) and both J values are printed.\n"
 	       "SIGINT or SIGTERM stops the search, writes the best design and exits 0.\n"
 	       "Exits 1 at once, saying how many fit, when COUNT holes cannot keep the spacing.\n");
@@ -183,24 +203,6 @@ static int on_progress(const plenum_opt_progress *p, void *payload)
 
 int cmd_optimise(int argc, char **argv)
 {
-	static const struct option opts[] = {
-		{"count", required_argument, NULL, 'n'},
-		{"algorithm", required_argument, NULL, 'a'},
-		{"evals", required_argument, NULL, 'e'},
-		{"time", required_argument, NULL, 't'},
-		{"seed", required_argument, NULL, 's'},
-		{"threads", required_argument, NULL, 'j'},
-		{"releases", required_argument, NULL, 'k'},
-		{"duration", required_argument, NULL, 'd'},
-		{"polish", required_argument, NULL, 'p'},
-		{"log", required_argument, NULL, 'l'},
-		{"resume", required_argument, NULL, 'r'},
-		{"drills", required_argument, NULL, 'D'},
-		{"max-drills", required_argument, NULL, 'K'},
-		{"quiet", no_argument, NULL, 'q'},
-		{"output", required_argument, NULL, 'o'},
-		{"help", no_argument, NULL, 'h'},
-		{NULL, 0, NULL, 0}};
 	plenum_opt_options oo = PLENUM_OPT_OPTIONS_INIT;
 	unsigned long long u;
 	const char *out = NULL, *log = NULL, *resume = NULL, *path = NULL;
@@ -208,9 +210,11 @@ int cmd_optimise(int argc, char **argv)
 	double time_limit = 0;
 	cli_drill_choice dc = CLI_DRILL_CHOICE_INIT;
 	int c, ds;
+	cli_getopt g;
+	cli_getopt_init(&g, opts);
 	optind = 1;
 	opterr = 0;
-	while ((c = getopt_long(argc, argv, ":n:o:h", opts, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
 		switch (c) {
 		case 'n':
 			if (cli_uint("optimise", "-n", optarg, PLENUM_HOLES_MAX, &u))
@@ -242,17 +246,17 @@ int cmd_optimise(int argc, char **argv)
 			if (!(time_limit > 0))
 				return cli_usage("optimise", "--time must be positive");
 			break;
-		case 's':
+		case CLI_KEY_SEED:
 			if (cli_seed("optimise", optarg, &oo.seed))
 				return CLI_USAGE;
 			has_seed = 1;
 			break;
-		case 'j':
+		case CLI_KEY_THREADS:
 			if (cli_uint("optimise", "--threads", optarg, 256, &u))
 				return CLI_USAGE;
 			oo.eval.threads = (unsigned)u;
 			break;
-		case 'k':
+		case CLI_KEY_RELEASES:
 			if (cli_uint("optimise", "--releases", optarg, 1000000, &u))
 				return CLI_USAGE;
 			if (u == 0)
@@ -260,23 +264,22 @@ int cmd_optimise(int argc, char **argv)
 			oo.eval.releases = (unsigned)u;
 			has_releases = 1;
 			break;
-		case 'd':
+		case CLI_KEY_DURATION:
 			if (cli_qty("optimise", "--duration", optarg, PLENUM_QTY_DURATION, &oo.eval.duration))
 				return CLI_USAGE;
 			has_duration = 1;
 			break;
-		case 'D':
-		case 'K':
-			if ((ds = cli_drill_option("optimise", c == 'K', optarg, &dc)) != CLI_OK)
+		case CLI_KEY_DRILLS:
+		case CLI_KEY_MAX_DRILLS:
+			if ((ds = cli_drill_option("optimise", c == CLI_KEY_MAX_DRILLS, optarg, &dc)) != CLI_OK)
 				return ds;
 			break;
 		case 'l': log = optarg; break;
 		case 'r': resume = optarg; break;
-		case 'q': quiet = 1; break;
+		case CLI_KEY_QUIET: quiet = 1; break;
 		case 'o': out = optarg; break;
 		case 'h': help(); return CLI_OK;
-		case ':': return cli_usage("optimise", "%s needs a value", argv[optind - 1]);
-		default: return cli_usage("optimise", "unknown option '%s'", argv[optind - 1]);
+		default: return cli_opt_error("optimise", c, argv);
 		}
 	}
 	if (optind < argc)

@@ -4,6 +4,21 @@
 #include <string.h>
 #include "cli.h"
 
+static const cli_opt opts[] = {
+	{"count", 'n', "COUNT", 'n', "number of holes (default 20)"},
+	CLI_OPT_SEED("random seed (default 1); the same seed gives the same file"),
+	{"base", 0, "DESIGN", 'b', "take sheet, region, spacing, drills and physics from DESIGN "
+	                           "(default: the built device, a 9 in sheet, 4 in patch, 0.4 in "
+	                           "spacing)"},
+	{"min-spacing", 0, "LEN", 'm', "centre-to-centre spacing, e.g. 0.4in or 10mm (default: the "
+	                               "base design's)"},
+	CLI_OPT_DRILLS,
+	{"attempts", 0, "N", 'a', "candidate positions to try in all (default 1000 per hole)"},
+	CLI_OPT_FORMAT("FMT", "xml or tsv (default: from OUT's extension)"),
+	CLI_OPT_OUTPUT("OUT", "where to write the design"),
+	CLI_OPT_HELP,
+	{0}};
+
 static void help(void)
 {
 	printf("usage: plenum random [-n COUNT] [--seed N] [--base DESIGN]\n"
@@ -13,37 +28,13 @@ static void help(void)
 	       "under the spacing rule, with drills uniform over the allowed drills (or\n"
 	       "over K of them, chosen by the seed, with --max-drills K), and\n"
 	       "writes the design to OUT (.xml or .tsv; -o - writes XML to standard\n"
-	       "output).\n\n"
-	       "  -n, --count COUNT    number of holes (default 20)\n"
-	       "  --seed N             random seed (default 1); the same seed gives the\n"
-	       "                       same file\n"
-	       "  --base DESIGN        take sheet, region, spacing, drills and physics from\n"
-	       "                       DESIGN (default: the built device, a 9 in sheet,\n"
-	       "                       4 in patch, 0.4 in spacing)\n"
-	       "  --min-spacing LEN    centre-to-centre spacing, e.g. 0.4in or 10mm\n"
-	       "                       (default: the base design's)\n");
-	cli_drills_help(23);
-	printf("  --attempts N         candidate positions to try in all (default 1000 per\n"
-	       "                       hole)\n"
-	       "  --format FMT         xml or tsv (default: from OUT's extension)\n"
-	       "  -o, --output OUT     where to write the design\n\n"
-	       "Exits 1 saying how many holes fitted when COUNT cannot be placed.\n");
+	       "output).\n\n");
+	cli_opt_help(stdout, opts, 23, NULL);
+	printf("\nExits 1 saying how many holes fitted when COUNT cannot be placed.\n");
 }
 
 int cmd_random(int argc, char **argv)
 {
-	static const struct option opts[] = {
-		{"count", required_argument, NULL, 'n'},
-		{"seed", required_argument, NULL, 's'},
-		{"base", required_argument, NULL, 'b'},
-		{"min-spacing", required_argument, NULL, 'm'},
-		{"attempts", required_argument, NULL, 'a'},
-		{"drills", required_argument, NULL, 'D'},
-		{"max-drills", required_argument, NULL, 'K'},
-		{"format", required_argument, NULL, 'f'},
-		{"output", required_argument, NULL, 'o'},
-		{"help", no_argument, NULL, 'h'},
-		{NULL, 0, NULL, 0}};
 	unsigned long long count = 20, attempts = 0;
 	uint64_t seed = 1;
 	const char *base = NULL, *out = NULL;
@@ -51,15 +42,17 @@ int cmd_random(int argc, char **argv)
 	plenum_format fmt = PLENUM_FORMAT_AUTO;
 	cli_drill_choice dc = CLI_DRILL_CHOICE_INIT;
 	int c, st;
+	cli_getopt g;
+	cli_getopt_init(&g, opts);
 	optind = 1;
 	opterr = 0;
-	while ((c = getopt_long(argc, argv, ":n:o:h", opts, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
 		switch (c) {
 		case 'n':
 			if (cli_uint("random", "-n", optarg, PLENUM_HOLES_MAX, &count))
 				return CLI_USAGE;
 			break;
-		case 's':
+		case CLI_KEY_SEED:
 			if (cli_seed("random", optarg, &seed))
 				return CLI_USAGE;
 			break;
@@ -74,19 +67,18 @@ int cmd_random(int argc, char **argv)
 			if (cli_uint("random", "--attempts", optarg, 1ull << 40, &attempts))
 				return CLI_USAGE;
 			break;
-		case 'f':
+		case CLI_KEY_FORMAT:
 			if (plenum_format_from_string(&fmt, optarg) < 0 || fmt == PLENUM_FORMAT_SVG)
 				return cli_usage("random", "--format: use xml or tsv");
 			break;
-		case 'D':
-		case 'K':
-			if ((st = cli_drill_option("random", c == 'K', optarg, &dc)) != CLI_OK)
+		case CLI_KEY_DRILLS:
+		case CLI_KEY_MAX_DRILLS:
+			if ((st = cli_drill_option("random", c == CLI_KEY_MAX_DRILLS, optarg, &dc)) != CLI_OK)
 				return st;
 			break;
 		case 'o': out = optarg; break;
 		case 'h': help(); return CLI_OK;
-		case ':': return cli_usage("random", "%s needs a value", argv[optind - 1]);
-		default: return cli_usage("random", "unknown option '%s'", argv[optind - 1]);
+		default: return cli_opt_error("random", c, argv);
 		}
 	}
 	if (optind < argc)

@@ -10,9 +10,47 @@
 
 #define CMD "report"
 
+enum { OPT_LONG = 256, OPT_PAPER, OPT_TRACK, OPT_DATA };
+
+static const cli_opt opts[] = {
+	CLI_OPT_OUTPUT("FILE", "the PDF (- for standard output)"),
+	CLI_OPT_SEED("release-set seed of J and of the figures (default %llu)"),
+	CLI_OPT_RELEASES("releases J averages over (default %u)"),
+	CLI_OPT_DURATION("the run of figs. 7, 8 and 11, or the simulation a track is compared "
+	                 "with (default %gs)"),
+	{"long", 0, "DUR", OPT_LONG, "the long run of fig. 9 (default %gs); only its samples are "
+	                             "kept"},
+	CLI_OPT_DT("integration step of every run and of J (default 1ms; 50ms for --model "
+	           "paper), as for `plenum evaluate`"),
+	CLI_OPT_MODEL,
+	{"paper", 0, "NAME", OPT_PAPER, "page size: letter (default, 8.5 x 11 in) or a4"},
+	CLI_OPT_THREADS("independent runs at once (default: the number of cores, %u here); the "
+	                "output does not depend on it"),
+	{"track", 0, "RUN.csv", OPT_TRACK, "a tracked run (CSV or TSV of `plenum track`)"},
+	{"data", 0, "DIR", OPT_DATA, "also write each figure's data as TSV files into DIR (made "
+	                             "if missing): summary.tsv holds every number of the summary "
+	                             "page, SI units are named in the headers"},
+	CLI_OPT_HELP,
+	{0}};
+
+/* The defaults of the report's options and the machine's cores, as --help
+ * states them. */
+static const char *help_fill(const cli_opt *o, char *buf, size_t n)
+{
+	plenum_report_options d = PLENUM_REPORT_OPTIONS_INIT;
+	switch (o->key) {
+	case CLI_KEY_SEED: snprintf(buf, n, o->help, (unsigned long long)d.seed); break;
+	case CLI_KEY_RELEASES: snprintf(buf, n, o->help, d.releases); break;
+	case CLI_KEY_DURATION: snprintf(buf, n, o->help, d.duration); break;
+	case OPT_LONG: snprintf(buf, n, o->help, d.long_duration); break;
+	case CLI_KEY_THREADS: snprintf(buf, n, o->help, plenum_cpu_count()); break;
+	default: return NULL;
+	}
+	return buf;
+}
+
 static void help(void)
 {
-	plenum_report_options o = PLENUM_REPORT_OPTIONS_INIT;
 	printf(
 	"usage: plenum report DESIGN -o OUT.pdf [--seed N] [--duration DUR] [--long DUR]\n"
 	"                     [--data DIR] [OPTIONS]\n"
@@ -40,74 +78,41 @@ static void help(void)
 	"from rest at the farthest tracked point (both histograms on one plot and\n"
 	"the two-sample Kolmogorov-Smirnov statistic).  The track needs its _mm\n"
 	"columns (track with --scale or --calibrate) to be compared.\n\n"
-	"Options:\n"
-	"  -o, --output FILE   the PDF (- for standard output)\n"
-	"  --seed N            release-set seed of J and of the figures (default %llu)\n"
-	"  --releases K        releases J averages over (default %u)\n"
-	"  --duration DUR      the run of figs. 7, 8 and 11, or the simulation a\n"
-	"                      track is compared with (default %gs)\n"
-	"  --long DUR          the long run of fig. 9 (default %gs); only its samples\n"
-	"                      are kept\n"
-	"  --dt DUR            integration step of every run and of J (default 1ms;\n"
-	"                      50ms for --model paper), as for `plenum evaluate`\n"
-	"  --model NAME        physical (default) or paper (the paper's program)\n"
-	"  --paper NAME        page size: letter (default, 8.5 x 11 in) or a4\n"
-	"  --threads N         independent runs at once (default: the number of\n"
-	"                      cores, %u here); the output does not depend on it\n"
-	"  --track RUN.csv     a tracked run (CSV or TSV of `plenum track`)\n"
-	"  --data DIR          also write each figure's data as TSV files into DIR\n"
-	"                      (made if missing): summary.tsv holds every number of\n"
-	"                      the summary page, SI units are named in the headers\n"
-	"  -h, --help          show this help\n\n"
-	"The same inputs give the same bytes on any number of threads.  The PDF's\n"
+	"Options:\n", PLENUM_REPORT_PORTIONS);
+	cli_opt_help(stdout, opts, 22, help_fill);
+	printf(
+	"\nThe same inputs give the same bytes on any number of threads.  The PDF's\n"
 	"creation date is the design's date, else SOURCE_DATE_EPOCH's, else none;\n"
 	"never the clock.  An invalid design is reported all the same (its summary\n"
 	"lists the violations) and the exit status is 1, as for `plenum evaluate`.\n"
-	"Exit status: 0 success, 1 bad input or invalid design, 2 usage error.\n",
-	PLENUM_REPORT_PORTIONS, (unsigned long long)o.seed, o.releases, o.duration, o.long_duration,
-	plenum_cpu_count());
+	"Exit status: 0 success, 1 bad input or invalid design, 2 usage error.\n");
 }
-
-enum { OPT_SEED = 256, OPT_RELEASES, OPT_DURATION, OPT_LONG, OPT_DT, OPT_MODEL, OPT_PAPER,
-       OPT_THREADS, OPT_TRACK, OPT_DATA };
 
 int cmd_report(int argc, char **argv)
 {
-	static const struct option longopts[] = {
-		{"output", required_argument, NULL, 'o'},
-		{"seed", required_argument, NULL, OPT_SEED},
-		{"releases", required_argument, NULL, OPT_RELEASES},
-		{"duration", required_argument, NULL, OPT_DURATION},
-		{"long", required_argument, NULL, OPT_LONG},
-		{"dt", required_argument, NULL, OPT_DT},
-		{"model", required_argument, NULL, OPT_MODEL},
-		{"paper", required_argument, NULL, OPT_PAPER},
-		{"threads", required_argument, NULL, OPT_THREADS},
-		{"track", required_argument, NULL, OPT_TRACK},
-		{"data", required_argument, NULL, OPT_DATA},
-		{"help", no_argument, NULL, 'h'},
-		{NULL, 0, NULL, 0}};
 	plenum_report_options o = PLENUM_REPORT_OPTIONS_INIT;
 	const char *out = NULL, *track_path = NULL, *data = NULL;
 	unsigned long long v;
 	int c;
+	cli_getopt g;
+	cli_getopt_init(&g, opts);
 	optind = 1;
 	opterr = 0;
-	while ((c = getopt_long(argc, argv, ":ho:", longopts, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
 		switch (c) {
 		case 'o': out = optarg; break;
-		case OPT_SEED:
+		case CLI_KEY_SEED:
 			if (cli_seed(CMD, optarg, &o.seed))
 				return CLI_USAGE;
 			break;
-		case OPT_RELEASES:
+		case CLI_KEY_RELEASES:
 			if (cli_uint(CMD, "--releases", optarg, 1000000, &v))
 				return CLI_USAGE;
 			if (v == 0)
 				return cli_usage(CMD, "--releases must be at least 1");
 			o.releases = (unsigned)v;
 			break;
-		case OPT_DURATION:
+		case CLI_KEY_DURATION:
 			if (cli_qty(CMD, "--duration", optarg, PLENUM_QTY_DURATION, &o.duration))
 				return CLI_USAGE;
 			if (!(o.duration >= 10.0) || o.duration > 1e7)
@@ -120,13 +125,13 @@ int cmd_report(int argc, char **argv)
 				return cli_usage(CMD, "--long must be between %gs and 1e9s",
 				                 2.0 * o.long_sample);
 			break;
-		case OPT_DT:
+		case CLI_KEY_DT:
 			if (cli_qty(CMD, "--dt", optarg, PLENUM_QTY_DURATION, &o.dt))
 				return CLI_USAGE;
 			if (!(o.dt > 0.0) || o.dt > 0.05)
 				return cli_usage(CMD, "--dt must be positive and at most 50ms");
 			break;
-		case OPT_MODEL:
+		case CLI_KEY_MODEL:
 			if (plenum_model_kind_from_string(&o.model, optarg) < 0)
 				return cli_usage(CMD, "--model: %s", plenum_error_message());
 			break;
@@ -135,7 +140,7 @@ int cmd_report(int argc, char **argv)
 			    (o.paper != PLENUM_PAPER_LETTER && o.paper != PLENUM_PAPER_A4))
 				return cli_usage(CMD, "--paper: '%s': expected letter or a4", optarg);
 			break;
-		case OPT_THREADS:
+		case CLI_KEY_THREADS:
 			if (cli_uint(CMD, "--threads", optarg, 64, &v))
 				return CLI_USAGE;
 			if (v == 0)
@@ -145,8 +150,7 @@ int cmd_report(int argc, char **argv)
 		case OPT_TRACK: track_path = optarg; break;
 		case OPT_DATA: data = optarg; break;
 		case 'h': help(); return CLI_OK;
-		case ':': return cli_usage(CMD, "%s needs a value", argv[optind - 1]);
-		default: return cli_usage(CMD, "unknown option '%s'", argv[optind - 1]);
+		default: return cli_opt_error(CMD, c, argv);
 		}
 	}
 	if (argc - optind > 1)

@@ -11,6 +11,32 @@
 
 #define DIVERGE 0.01 /* m: when two trajectories count as parted */
 
+static const cli_opt opts[] = {
+	{"start", 0, "X,Y", 'S', "release point, e.g. -80mm,90mm (default: a random point of the "
+	                         "array region from --seed, printed on stderr)"},
+	{"velocity", 0, "VX,VY", 'V', "start velocity in m/s (default 0,0: released at rest)"},
+	CLI_OPT_DURATION("simulated time (default 100s)"),
+	CLI_OPT_DT("step (default 1ms; 50ms for --model paper)"),
+	{"sample", 0, "DUR", 'p', "sample interval (default the larger of dt and 10ms; every step "
+	                          "for .txt)"},
+	{"model", 0, "NAME", CLI_KEY_MODEL, "physical (default: jets push the cone away, velocity "
+	                                    "Verlet with located cone crossings) or paper (the "
+	                                    "paper's program: force toward the hole, its scheme)"},
+	{"damping", 0, "Q", 'q', "linear damping of quality factor Q (default: the design's "
+	                         "calibrated ring-down, else none; 0 for none)"},
+	CLI_OPT_PRESSURE("the valve's setting above ambient (Pa, kPa, mmH2O or inH2O; default: a "
+	                 "regulated supply's pressure, or the valve open; plenum evaluate "
+	                 "recommends one)"),
+	CLI_OPT_SEED("seed of the random release point (default 1)"),
+	{"compare", 0, "DX,DY", 'c', "also run from the start offset by (DX, DY), e.g. "
+	                             "1e-7m,1e-7m; stderr tells when the tips first part by more "
+	                             "than 1 cm and lists each run's entries into a cone (time, "
+	                             "hole, tip position) up to 1 s after that"},
+	CLI_OPT_FORMAT("FMT", "tsv, csv, txt, png, svg or pdf"),
+	CLI_OPT_OUTPUT("OUT", "where to write"),
+	CLI_OPT_HELP,
+	{0}};
+
 static void help(void)
 {
 	printf("usage: plenum simulate DESIGN [--start X,Y] [--velocity VX,VY] [--duration DUR]\n"
@@ -28,29 +54,8 @@ static void help(void)
 	       "  .png, .svg, .pdf  a plot: the holes in red at true size, the trajectory in\n"
 	       "              blue, axes in mm (the paper's fig. 6); with --compare the two\n"
 	       "              radial distances against time (its fig. 10)\n"
-	       "-o - writes to standard output (tsv unless --format says otherwise).\n\n"
-	       "  --start X,Y        release point, e.g. -80mm,90mm (default: a random point\n"
-	       "                     of the array region from --seed, printed on stderr)\n"
-	       "  --velocity VX,VY   start velocity in m/s (default 0,0: released at rest)\n"
-	       "  --duration DUR     simulated time (default 100s)\n"
-	       "  --dt DUR           step (default 1ms; 50ms for --model paper)\n"
-	       "  --sample DUR       sample interval (default the larger of dt and 10ms;\n"
-	       "                     every step for .txt)\n"
-	       "  --model NAME       physical (default: jets push the cone away, velocity\n"
-	       "                     Verlet with located cone crossings) or paper (the\n"
-	       "                     paper's program: force toward the hole, its scheme)\n"
-	       "  --damping Q        linear damping of quality factor Q (default: the design's\n"
-	       "                     calibrated ring-down, else none; 0 for none)\n"
-	       "  --pressure P       the valve's setting above ambient (Pa, kPa, mmH2O or\n"
-	       "                     inH2O; default: a regulated supply's pressure, or the\n"
-	       "                     valve open; plenum evaluate recommends one)\n"
-	       "  --seed N           seed of the random release point (default 1)\n"
-	       "  --compare DX,DY    also run from the start offset by (DX, DY), e.g.\n"
-	       "                     1e-7m,1e-7m; stderr tells when the tips first part by\n"
-	       "                     more than 1 cm and lists each run's entries into a\n"
-	       "                     cone (time, hole, tip position) up to 1 s after that\n"
-	       "  --format FMT       tsv, csv, txt, png, svg or pdf\n"
-	       "  -o, --output OUT   where to write\n");
+	       "-o - writes to standard output (tsv unless --format says otherwise).\n\n");
+	cli_opt_help(stdout, opts, 21, NULL);
 }
 
 typedef enum { OUT_TSV, OUT_CSV, OUT_TXT, OUT_PNG, OUT_SVG, OUT_PDF } out_format;
@@ -274,21 +279,6 @@ static void print_interactions(const char *label, const run *r, double until)
 
 int cmd_simulate(int argc, char **argv)
 {
-	static const struct option opts[] = {
-		{"start", required_argument, NULL, 'S'},
-		{"velocity", required_argument, NULL, 'V'},
-		{"duration", required_argument, NULL, 'd'},
-		{"dt", required_argument, NULL, 't'},
-		{"sample", required_argument, NULL, 'p'},
-		{"model", required_argument, NULL, 'm'},
-		{"damping", required_argument, NULL, 'q'},
-		{"pressure", required_argument, NULL, 'P'},
-		{"seed", required_argument, NULL, 's'},
-		{"compare", required_argument, NULL, 'c'},
-		{"format", required_argument, NULL, 'f'},
-		{"output", required_argument, NULL, 'o'},
-		{"help", no_argument, NULL, 'h'},
-		{NULL, 0, NULL, 0}};
 	plenum_run_options ro = PLENUM_RUN_OPTIONS_INIT;
 	plenum_model_options mo = PLENUM_MODEL_OPTIONS_INIT;
 	int have_start = 0, have_compare = 0, have_format = 0, have_sample = 0, have_damping = 0;
@@ -297,9 +287,11 @@ int cmd_simulate(int argc, char **argv)
 	out_format fmt = OUT_TSV;
 	const char *out = NULL;
 	int c;
+	cli_getopt g;
+	cli_getopt_init(&g, opts);
 	optind = 1;
 	opterr = 0;
-	while ((c = getopt_long(argc, argv, ":o:h", opts, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
 		switch (c) {
 		case 'S':
 			if (cli_qty_pair("simulate", "--start", optarg, PLENUM_QTY_LENGTH, &ro.x0, &ro.y0))
@@ -321,13 +313,13 @@ int cmd_simulate(int argc, char **argv)
 				return cli_usage("simulate", "--velocity: at most 100 m/s");
 			break;
 		}
-		case 'd':
+		case CLI_KEY_DURATION:
 			if (cli_qty("simulate", "--duration", optarg, PLENUM_QTY_DURATION, &ro.duration))
 				return CLI_USAGE;
 			if (ro.duration < 0)
 				return cli_usage("simulate", "--duration must not be negative");
 			break;
-		case 't':
+		case CLI_KEY_DT:
 			if (cli_qty("simulate", "--dt", optarg, PLENUM_QTY_DURATION, &ro.dt))
 				return CLI_USAGE;
 			if (!(ro.dt > 0) || ro.dt > 1.0)
@@ -340,7 +332,7 @@ int cmd_simulate(int argc, char **argv)
 				return cli_usage("simulate", "--sample must be positive");
 			have_sample = 1;
 			break;
-		case 'm':
+		case CLI_KEY_MODEL:
 			if (plenum_model_kind_from_string(&mo.kind, optarg) < 0)
 				return cli_usage("simulate", "--model: %s", plenum_error_message());
 			break;
@@ -352,11 +344,11 @@ int cmd_simulate(int argc, char **argv)
 				                             "(0 for none)");
 			have_damping = 1;
 			break;
-		case 'P':
+		case CLI_KEY_PRESSURE:
 			if (cli_pressure("simulate", optarg, &mo.pressure))
 				return CLI_USAGE;
 			break;
-		case 's':
+		case CLI_KEY_SEED:
 			if (cli_seed("simulate", optarg, &seed))
 				return CLI_USAGE;
 			break;
@@ -365,7 +357,7 @@ int cmd_simulate(int argc, char **argv)
 				return CLI_USAGE;
 			have_compare = 1;
 			break;
-		case 'f':
+		case CLI_KEY_FORMAT:
 			if (parse_format(optarg, &fmt))
 				return cli_usage("simulate", "--format: '%s' is not one of tsv, csv, txt, png, "
 				                             "svg, pdf", optarg);
@@ -373,8 +365,7 @@ int cmd_simulate(int argc, char **argv)
 			break;
 		case 'o': out = optarg; break;
 		case 'h': help(); return CLI_OK;
-		case ':': return cli_usage("simulate", "%s needs a value", argv[optind - 1]);
-		default: return cli_usage("simulate", "unknown option '%s'", argv[optind - 1]);
+		default: return cli_opt_error("simulate", c, argv);
 		}
 	}
 	if (optind >= argc)

@@ -17,6 +17,15 @@
 
 #define LOG_S 10.0 /* s between progress lines when stderr is not a terminal */
 
+static const cli_opt opts[] = {
+	CLI_OPT_OUTPUT("DIR", "the study's folder (created if missing)"),
+	CLI_OPT_THREADS("threads per evaluation (default: the cores, shared among the ranks of a "
+	                "node under MPI)"),
+	{"cell", 0, "NAME", 'c', "compute only this cell (a name from DIR/cells)"},
+	CLI_OPT_QUIET,
+	CLI_OPT_HELP,
+	{0}};
+
 static void help(void)
 {
 	printf("usage: plenum study SPEC -o DIR [--threads N] [--cell NAME] [--quiet]\n\n"
@@ -29,16 +38,12 @@ static void help(void)
 	       "  cells/NAME.xml    the cell's best design\n"
 	       "  summary.tsv       per cell: J quantiles of random and optimised layouts,\n"
 	       "                    the best J and its valve setting\n"
-	       "  study.pdf         J against each axis, random against optimised, a heat map\n\n"
-	       "  -o, --output DIR   the study's folder (created if missing)\n"
-	       "  --threads N        threads per evaluation (default: the cores, shared among\n"
-	       "                     the ranks of a node under MPI)\n"
-	       "  --cell NAME        compute only this cell (a name from DIR/cells)\n"
-	       "  --quiet            no progress line\n\n"
-	       "Rerunning the same command resumes: finished cells are kept byte for byte.\n"
-	       "SIGINT or SIGTERM stops the study, keeping every finished cell.  The output is\n"
-	       "the same for any number of threads and, under MPI, any number of ranks.\n",
+	       "  study.pdf         J against each axis, random against optimised, a heat map\n\n",
 	       PLENUM_STUDY_NS);
+	cli_opt_help(stdout, opts, 21, NULL);
+	printf("\nRerunning the same command resumes: finished cells are kept byte for byte.\n"
+	       "SIGINT or SIGTERM stops the study, keeping every finished cell.  The output is\n"
+	       "the same for any number of threads and, under MPI, any number of ranks.\n");
 }
 
 static volatile int stop_flag;
@@ -124,17 +129,11 @@ static int usage(const char *fmt, ...)
 
 int cmd_study(int argc, char **argv)
 {
-	static const struct option opts[] = {
-		{"output", required_argument, NULL, 'o'},
-		{"threads", required_argument, NULL, 'j'},
-		{"cell", required_argument, NULL, 'c'},
-		{"quiet", no_argument, NULL, 'q'},
-		{"help", no_argument, NULL, 'h'},
-		{NULL, 0, NULL, 0}};
 	const char *out = NULL, *spec = NULL, *only = NULL;
 	unsigned threads = 0;
 	int quiet = 0, has_threads = 0, c, status = CLI_OK, rank = 0, size = 1;
 	unsigned long long u;
+	cli_getopt g;
 	for (int i = 1; i < argc; i++)
 		if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
 			help();
@@ -147,21 +146,23 @@ int cmd_study(int argc, char **argv)
 	}
 	rank0 = rank == 0;
 #endif
+	/* --help was answered above, before MPI started: an 'h' here comes
+	 * from -hq or --he, refused as unknown as it always was. */
+	cli_getopt_init(&g, opts);
 	optind = 1;
 	opterr = 0;
-	while ((c = getopt_long(argc, argv, ":o:", opts, NULL)) != -1 && status == CLI_OK) {
+	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1 && status == CLI_OK) {
 		switch (c) {
 		case 'o': out = optarg; break;
-		case 'j':
+		case CLI_KEY_THREADS:
 			if (plenum_parse_uint(&u, optarg) < 0 || u < 1 || u > 256)
 				status = usage("--threads: expected a whole number from 1 to 256, got '%s'", optarg);
 			threads = (unsigned)u;
 			has_threads = 1;
 			break;
 		case 'c': only = optarg; break;
-		case 'q': quiet = 1; break;
-		case ':': status = usage("%s needs a value", argv[optind - 1]); break;
-		default: status = usage("unknown option '%s'", argv[optind - 1]); break;
+		case CLI_KEY_QUIET: quiet = 1; break;
+		default: status = rank0 ? cli_opt_error("study", c, argv) : CLI_USAGE; break;
 		}
 	}
 	if (status == CLI_OK && optind < argc)

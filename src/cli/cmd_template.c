@@ -8,6 +8,25 @@
 #include "plenum/plot.h"
 #include "plenum/render.h"
 
+enum { OPT_PAPER = 256, OPT_PATCH, OPT_DPI, OPT_FORCE, OPT_MARGIN };
+
+static const cli_opt opts[] = {
+	CLI_OPT_OUTPUT("FILE", "the template (\"-\" for standard output); required"),
+	CLI_OPT_FORMAT("F", "pdf, svg or png; default from FILE's extension (pdf for -)"),
+	{"paper", 0, "P", OPT_PAPER, "letter, a4, a3, tabloid, legal or WxH with units "
+	                             "(8.5x11in, 210mmx297mm); default letter"},
+	{"patch-only", 0, NULL, OPT_PATCH, "only the array, with the sheet centre and the "
+	                                   "distances to the sheet edges marked"},
+	{"margin", 0, "LEN", OPT_MARGIN, "from each paper edge to anything drawn, 2 mm to 60 mm, "
+	                                 "for printers with wide unprintable edges; default 8mm"},
+	{"dpi", 0, "N", OPT_DPI, "PNG resolution, 10 to 4800 dots per inch; default 600"},
+	{"force", 0, NULL, OPT_FORCE, "draw an invalid design, its faulty holes and pairs in red"},
+	CLI_OPT_PRESSURE("the valve setting the key page prints, above ambient (Pa, kPa, mmH2O, "
+	                 "inH2O); default: plenum evaluate's recommended setting for a "
+	                 "compressor behind a valve"),
+	CLI_OPT_HELP,
+	{0}};
+
 static void help(void)
 {
 	printf("usage: plenum template DESIGN -o OUT.pdf|OUT.svg|OUT.png [OPTIONS]\n\n"
@@ -25,51 +44,26 @@ static void help(void)
 	       "SVG and PNG are one page: the paper if it holds everything, else a page\n"
 	       "sized to the sheet and its key.  The SVG is sized in mm and carries the\n"
 	       "design, so `plenum convert OUT.svg -o design.xml` gives it back.\n\n"
-	       "Options:\n"
-	       "  -o, --output FILE   the template (\"-\" for standard output); required\n"
-	       "  --format F          pdf, svg or png; default from FILE's extension (pdf for -)\n"
-	       "  --paper P           letter, a4, a3, tabloid, legal or WxH with units\n"
-	       "                      (8.5x11in, 210mmx297mm); default letter\n"
-	       "  --patch-only        only the array, with the sheet centre and the distances\n"
-	       "                      to the sheet edges marked\n"
-	       "  --margin LEN        from each paper edge to anything drawn, 2 mm to 60 mm,\n"
-	       "                      for printers with wide unprintable edges; default 8mm\n"
-	       "  --dpi N             PNG resolution, 10 to 4800 dots per inch; default 600\n"
-	       "  --force             draw an invalid design, its faulty holes and pairs in red\n"
-	       "  --pressure P        the valve setting the key page prints, above ambient\n"
-	       "                      (Pa, kPa, mmH2O, inH2O); default: plenum evaluate's\n"
-	       "                      recommended setting for a compressor behind a valve\n"
-	       "  -h, --help          show this help\n\n"
-	       "An invalid design is refused with its violations (exit 1) unless --force.\n"
+	       "Options:\n");
+	cli_opt_help(stdout, opts, 22, NULL);
+	printf("\nAn invalid design is refused with its violations (exit 1) unless --force.\n"
 	       "The date printed is the design's, else SOURCE_DATE_EPOCH's; the same input\n"
 	       "always gives the same bytes.  Print at 100 %% (Actual size) and measure both\n"
 	       "rulers before drilling.\n");
 }
 
-enum { OPT_FORMAT = 256, OPT_PAPER, OPT_PATCH, OPT_DPI, OPT_FORCE, OPT_MARGIN, OPT_PRESSURE };
-
 int cmd_template(int argc, char **argv)
 {
-	static const struct option longopts[] = {
-		{"output", required_argument, NULL, 'o'},
-		{"format", required_argument, NULL, OPT_FORMAT},
-		{"paper", required_argument, NULL, OPT_PAPER},
-		{"patch-only", no_argument, NULL, OPT_PATCH},
-		{"dpi", required_argument, NULL, OPT_DPI},
-		{"force", no_argument, NULL, OPT_FORCE},
-		{"margin", required_argument, NULL, OPT_MARGIN},
-		{"pressure", required_argument, NULL, OPT_PRESSURE},
-		{"help", no_argument, NULL, 'h'},
-		{NULL, 0, NULL, 0}
-	};
 	const char *cmd = "template", *output = NULL;
 	plenum_template_options o = PLENUM_TEMPLATE_OPTIONS_INIT;
 	double pressure = -1.0;
 	int have_format = 0, have_dpi = 0, c;
 	unsigned long long v;
+	cli_getopt g;
+	cli_getopt_init(&g, opts);
 	optind = 1;
 	opterr = 0;
-	while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
 		switch (c) {
 		case 'o':
 			output = optarg;
@@ -77,7 +71,7 @@ int cmd_template(int argc, char **argv)
 		case 'h':
 			help();
 			return CLI_OK;
-		case OPT_FORMAT:
+		case CLI_KEY_FORMAT:
 			if (plenum_template_format_from_string(&o.format, optarg) < 0)
 				return cli_usage(cmd, "--format: %s", plenum_error_message());
 			have_format = 1;
@@ -106,14 +100,12 @@ int cmd_template(int argc, char **argv)
 			if (!(o.margin >= 0.002 && o.margin <= 0.060))
 				return cli_usage(cmd, "--margin must lie between 2mm and 60mm");
 			break;
-		case OPT_PRESSURE:
+		case CLI_KEY_PRESSURE:
 			if (cli_pressure(cmd, optarg, &pressure))
 				return CLI_USAGE;
 			break;
-		case ':':
-			return cli_usage(cmd, "%s needs a value", argv[optind - 1]);
 		default:
-			return cli_usage(cmd, "unknown option '%s'", argv[optind - 1]);
+			return cli_opt_error(cmd, c, argv);
 		}
 	}
 	if (optind >= argc)

@@ -11,6 +11,40 @@
 
 #define CMD "track"
 
+enum { O_INTERVAL = 256, O_SKIP, O_THRESHOLD, O_ROI, O_REST, O_REST_FRAMES, O_SCALE, O_CALIBRATE,
+       O_AXES, O_CAMERA, O_TOP, O_REFLECTION, O_MIN_AREA };
+
+static const cli_opt opts[] = {
+	CLI_OPT_OUTPUT("FILE", "where the table goes (- for standard output)"),
+	CLI_OPT_FORMAT("csv|tsv", "the table's format (default from -o's extension; csv for -)"),
+	{"interval", 0, "DUR", O_INTERVAL, "time between frames (default 0.5s)"},
+	{"skip", 0, "DUR", O_SKIP, "leave out frames before this time (the paper: 30s)"},
+	{"threshold", 0, "N|auto", O_THRESHOLD, "pixels brighter than the background by more "
+	                                        "than N levels (0..maxval of the frame) make "
+	                                        "blobs; auto (default): 5 times the background's "
+	                                        "noise, at least 2"},
+	{"roi", 0, "X,Y,W,H", O_ROI, "search only this rectangle (whole pixels)"},
+	{"rest", 0, "X,Y", O_REST, "the rest position, image coordinates"},
+	{"rest-frames", 0, "N", O_REST_FRAMES, "the rest position: the mean over the first N "
+	                                       "frames (before release; counted even inside "
+	                                       "--skip).  Default: the mean of all positions "
+	                                       "written"},
+	{"scale", 0, "PX_PER_MM", O_SCALE, "pixels per millimetre, for the _mm columns"},
+	{"calibrate", 0, "X1,Y1,X2,Y2,LEN", O_CALIBRATE, "two image points a known length apart "
+	                                                 "(LEN with a unit, e.g. 100mm or 4in) "
+	                                                 "give the scale"},
+	{"axes", 0, "image|plenum", O_AXES, "the axes of the offsets (default image)"},
+	{"camera", 0, "below|above", O_CAMERA, "where the camera looks from (default below); "
+	                                       "implies --axes plenum"},
+	{"top", 0, "+y|-y|+x|-x", O_TOP, "the direction of plenum's frame that the top edge of "
+	                                 "the picture points to (default +y); implies --axes "
+	                                 "plenum"},
+	{"reflection", 0, "R", O_REFLECTION, "second-blob flux ratio that marks a reflection "
+	                                     "(default 0.5)"},
+	{"min-area", 0, "N", O_MIN_AREA, "blobs of fewer pixels are noise (default 3)"},
+	CLI_OPT_HELP,
+	{0}};
+
 static void help(void)
 {
 	printf(
@@ -38,35 +72,10 @@ static void help(void)
 	"downward, the two reversals make a half turn: with the top of the picture\n"
 	"toward +y, plenum x = -(image x) and plenum y = -(image y).  --axes plenum\n"
 	"applies this (and --camera, --top for other set-ups).\n\n"
-	"Options:\n"
-	"  -o, --output FILE      where the table goes (- for standard output)\n"
-	"  --format csv|tsv       the table's format (default from -o's extension;\n"
-	"                         csv for -)\n"
-	"  --interval DUR         time between frames (default 0.5s)\n"
-	"  --skip DUR             leave out frames before this time (the paper: 30s)\n"
-	"  --threshold N|auto     pixels brighter than the background by more than N\n"
-	"                         levels (0..maxval of the frame) make blobs; auto\n"
-	"                         (default): 5 times the background's noise, at least 2\n"
-	"  --roi X,Y,W,H          search only this rectangle (whole pixels)\n"
-	"  --rest X,Y             the rest position, image coordinates\n"
-	"  --rest-frames N        the rest position: the mean over the first N frames\n"
-	"                         (before release; counted even inside --skip).\n"
-	"                         Default: the mean of all positions written\n"
-	"  --scale PX_PER_MM      pixels per millimetre, for the _mm columns\n"
-	"  --calibrate X1,Y1,X2,Y2,LEN\n"
-	"                         two image points a known length apart (LEN with a\n"
-	"                         unit, e.g. 100mm or 4in) give the scale\n"
-	"  --axes image|plenum    the axes of the offsets (default image)\n"
-	"  --camera below|above   where the camera looks from (default below);\n"
-	"                         implies --axes plenum\n"
-	"  --top +y|-y|+x|-x      the direction of plenum's frame that the top edge\n"
-	"                         of the picture points to (default +y); implies\n"
-	"                         --axes plenum\n"
-	"  --reflection R         second-blob flux ratio that marks a reflection\n"
-	"                         (default 0.5)\n"
-	"  --min-area N           blobs of fewer pixels are noise (default 3)\n"
-	"  -h, --help             show this help\n\n"
-	"The background is estimated per frame (the median of 32-pixel tiles,\n"
+	"Options:\n");
+	cli_opt_help(stdout, opts, 25, NULL);
+	printf(
+	"\nThe background is estimated per frame (the median of 32-pixel tiles,\n"
 	"interpolated), so a gradient or slowly changing light is fine and a\n"
 	"single frame works; the centroid is intensity-weighted to a fraction of a\n"
 	"pixel.  Exit status: 0 success, 1 bad frames or input, 2 usage error.\n");
@@ -207,27 +216,6 @@ static void summary(const plenum_track_series *s, const plenum_track_series_opti
 
 int cmd_track(int argc, char **argv)
 {
-	enum { O_FORMAT = 256, O_INTERVAL, O_SKIP, O_THRESHOLD, O_ROI, O_REST, O_REST_FRAMES, O_SCALE,
-	       O_CALIBRATE, O_AXES, O_CAMERA, O_TOP, O_REFLECTION, O_MIN_AREA };
-	static const struct option longopts[] = {
-		{"output", required_argument, NULL, 'o'},
-		{"format", required_argument, NULL, O_FORMAT},
-		{"interval", required_argument, NULL, O_INTERVAL},
-		{"skip", required_argument, NULL, O_SKIP},
-		{"threshold", required_argument, NULL, O_THRESHOLD},
-		{"roi", required_argument, NULL, O_ROI},
-		{"rest", required_argument, NULL, O_REST},
-		{"rest-frames", required_argument, NULL, O_REST_FRAMES},
-		{"scale", required_argument, NULL, O_SCALE},
-		{"calibrate", required_argument, NULL, O_CALIBRATE},
-		{"axes", required_argument, NULL, O_AXES},
-		{"camera", required_argument, NULL, O_CAMERA},
-		{"top", required_argument, NULL, O_TOP},
-		{"reflection", required_argument, NULL, O_REFLECTION},
-		{"min-area", required_argument, NULL, O_MIN_AREA},
-		{"help", no_argument, NULL, 'h'},
-		{NULL, 0, NULL, 0}
-	};
 	plenum_track_series_options o = PLENUM_TRACK_SERIES_OPTIONS_INIT;
 	plenum_pgm_limits lim = PLENUM_PGM_LIMITS_INIT;
 	plenum_track_series *s = NULL;
@@ -238,13 +226,15 @@ int cmd_track(int argc, char **argv)
 	int rc = CLI_OK, c;
 	double v[2];
 	unsigned long long u;
+	cli_getopt g;
 
+	cli_getopt_init(&g, opts);
 	optind = 1;
 	opterr = 0;
-	while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
 		switch (c) {
 		case 'o': output = optarg; break;
-		case O_FORMAT: format = optarg; break;
+		case CLI_KEY_FORMAT: format = optarg; break;
 		case O_INTERVAL:
 			if (cli_qty(CMD, "--interval", optarg, PLENUM_QTY_DURATION, &o.interval))
 				return CLI_USAGE;
@@ -336,10 +326,8 @@ int cmd_track(int argc, char **argv)
 		case 'h':
 			help();
 			return CLI_OK;
-		case ':':
-			return cli_usage(CMD, "%s needs a value", argv[optind - 1]);
 		default:
-			return cli_usage(CMD, "unknown option '%s'", argv[optind - 1]);
+			return cli_opt_error(CMD, c, argv);
 		}
 	}
 	if (orient_given) {

@@ -37,6 +37,13 @@ const cli_command cli_commands[] = {
 	{NULL, NULL, NULL}
 };
 
+/* plenum's own options, which main takes as the first argument. */
+static const cli_opt opts[] = {
+	CLI_OPT_HELP,
+	{"version", 0, NULL, 'V', "show the version"},
+	CLI_OPT_SVG_ORIGIN,
+	{0}};
+
 static void usage(FILE *f)
 {
 	fprintf(f, "usage: plenum COMMAND [OPTIONS] [ARGS]\n\n"
@@ -44,14 +51,9 @@ static void usage(FILE *f)
 	           "Commands:\n");
 	for (const cli_command *c = cli_commands; c->name; c++)
 		fprintf(f, "  %-10s %s\n", c->name, c->summary);
-	fprintf(f, "\nOptions:\n"
-	           "  -h, --help          show this help\n"
-	           "  --version           show the version\n"
-	           "  --svg-origin X,Y    for any command that reads an .svg layout: the page\n"
-	           "                      point (e.g. 114.3mm,114.3mm from the page's top left)\n"
-	           "                      that is the sheet centre; default: the centre of a\n"
-	           "                      rectangle with id or label \"sheet\", else of the page\n\n"
-	           "`plenum COMMAND --help` describes a command's options.\n"
+	fprintf(f, "\nOptions:\n");
+	cli_opt_help(f, opts, 22, NULL);
+	fprintf(f, "\n`plenum COMMAND --help` describes a command's options.\n"
 	           "Exit status: 0 success, 1 bad input or invalid design, 2 usage error.\n");
 }
 
