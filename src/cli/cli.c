@@ -119,7 +119,7 @@ int cli_opt_error(const char *cmd, int c, char **argv)
 {
 	if (c != ':')
 		return cli_usage(cmd, "unknown option '%s'", argv[optind - 1]);
-	/* The message main gave when it took --svg-origin out of every
+	/* The message of the days when main took --svg-origin out of every
 	 * command's arguments itself. */
 	if (optopt == CLI_KEY_SVG_ORIGIN)
 		return cli_usage(cmd, "--svg-origin needs a value X,Y");
@@ -302,19 +302,20 @@ int cli_number(const char *cmd, const char *opt, const char *text, double *out)
 	return 0;
 }
 
-int cli_has_svg_origin;
-double cli_svg_origin_x, cli_svg_origin_y;
+int cli_svg_origin(const char *cmd, const char *text, plenum_load_options *lo)
+{
+	if (cli_qty_pair(cmd, "--svg-origin", text, PLENUM_QTY_LENGTH, &lo->svg_origin_x,
+	                 &lo->svg_origin_y))
+		return CLI_USAGE;
+	lo->has_svg_origin = 1;
+	return 0;
+}
 
 int cli_load_design(const char *path, plenum_design *d, const plenum_load_options *opts)
 {
 	plenum_load_options o = PLENUM_LOAD_OPTIONS_INIT;
 	if (opts)
 		o = *opts;
-	if (cli_has_svg_origin && !o.has_svg_origin) {
-		o.has_svg_origin = 1;
-		o.svg_origin_x = cli_svg_origin_x;
-		o.svg_origin_y = cli_svg_origin_y;
-	}
 	if (!o.warn) {
 		o.warn = cli_warn_cb;
 		o.payload = NULL;

@@ -42,7 +42,7 @@ enum {
 /* Entries that mean the same in every command that takes them. */
 #define CLI_OPT_HELP {"help", 'h', NULL, 'h', "show this help"}
 #define CLI_OPT_QUIET {"quiet", 0, NULL, CLI_KEY_QUIET, "no progress line"}
-/* --svg-origin: the page point of an .svg layout that becomes the sheet centre. */
+/* --svg-origin, parsed by cli_svg_origin into the command's load options. */
 #define CLI_OPT_SVG_ORIGIN                                                                  \
 	{"svg-origin", 0, "X,Y", CLI_KEY_SVG_ORIGIN,                                        \
 	 "for any command that reads an .svg layout: the page point (e.g. 114.3mm,114.3mm "  \
@@ -146,13 +146,13 @@ int cli_drill_option(const char *cmd, int is_max, const char *text, cli_drill_ch
 /* Puts the choice into d (before d is validated). */
 void cli_apply_drills(const cli_drill_choice *c, plenum_design *d);
 
-/* --svg-origin, taken from the arguments of any command by main(). */
-extern int cli_has_svg_origin;
-extern double cli_svg_origin_x, cli_svg_origin_y; /* m */
+/* Parses --svg-origin X,Y into lo, the load options of every design the
+ * command reads; returns 0 or prints a usage error and returns CLI_USAGE. */
+int cli_svg_origin(const char *cmd, const char *text, plenum_load_options *lo);
 
 /* Loads a design, printing warnings and errors; returns CLI_OK or CLI_FAIL.
- * d must be freed by the caller either way.  opts may be NULL.  Applies
- * --svg-origin. */
+ * d must be freed by the caller either way.  opts may be NULL; it carries
+ * --svg-origin (cli_svg_origin). */
 int cli_load_design(const char *path, plenum_design *d, const plenum_load_options *opts);
 
 /* The command table (main.c). */

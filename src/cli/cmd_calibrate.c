@@ -15,6 +15,7 @@ static const cli_opt opts[] = {
 	{"deflection", 0, "D", 'd', "rest point to where the tip settles (mm, in, ...)"},
 	{"halving", 0, "N", 'n', "full swings for the amplitude to halve, air off"},
 	CLI_OPT_OUTPUT("OUT", "the calibrated design (.xml; - for standard output)"),
+	CLI_OPT_SVG_ORIGIN,
 	CLI_OPT_HELP,
 	{0}};
 
@@ -43,6 +44,7 @@ int cmd_calibrate(int argc, char **argv)
 	plenum_calibration cal = {0};
 	int have_drill = 0, have_p = 0, have_d = 0, c;
 	const char *out = NULL;
+	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	cli_getopt g;
 	cli_getopt_init(&g, opts);
 	optind = 1;
@@ -71,6 +73,10 @@ int cmd_calibrate(int argc, char **argv)
 				return cli_usage("calibrate", "--halving must be a positive number of swings");
 			break;
 		case 'o': out = optarg; break;
+		case CLI_KEY_SVG_ORIGIN:
+			if (cli_svg_origin("calibrate", optarg, &lo))
+				return CLI_USAGE;
+			break;
 		case 'h': help(); return CLI_OK;
 		default: return cli_opt_error("calibrate", c, argv);
 		}
@@ -87,7 +93,7 @@ int cmd_calibrate(int argc, char **argv)
 		return cli_usage("calibrate", "the calibrated design is XML: name it OUT.xml");
 	plenum_design d;
 	int status = CLI_FAIL;
-	if (cli_load_design(argv[optind], &d, NULL) != CLI_OK)
+	if (cli_load_design(argv[optind], &d, &lo) != CLI_OK)
 		goto done;
 	double derived = plenum_jet_coefficient(&d);
 	if (plenum_design_calibrate(&d, &cal) < 0) {

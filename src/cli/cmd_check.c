@@ -9,6 +9,7 @@
 #define SHOWN 50
 
 static const cli_opt opts[] = {
+	CLI_OPT_SVG_ORIGIN,
 	CLI_OPT_HELP,
 	{0}};
 
@@ -19,8 +20,8 @@ static void help(void)
 	       "region and the sheet, centre-to-centre spacing, drills known and within the\n"
 	       "allowed range, and parameters that make physical sense.  Prints each\n"
 	       "violation on its own line (the first %d per design, then how many more).\n"
-	       "For a flow-fed design it prints the plenum pressure the holes leave.\n\n"
-	       "`plenum --help` describes --svg-origin for .svg layouts.\n\n", SHOWN);
+	       "For a flow-fed design it prints the plenum pressure the holes leave.\n\n",
+	       SHOWN);
 	cli_opt_help(stdout, opts, 22, NULL);
 	printf("\nExit status: 0 when every design is valid, 1 otherwise.\n");
 }
@@ -35,6 +36,10 @@ int cmd_check(int argc, char **argv)
 	opterr = 0;
 	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
 		switch (c) {
+		case CLI_KEY_SVG_ORIGIN:
+			if (cli_svg_origin("check", optarg, &lo))
+				return CLI_USAGE;
+			break;
 		case 'h': help(); return CLI_OK;
 		default: return cli_opt_error("check", c, argv);
 		}

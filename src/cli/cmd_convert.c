@@ -10,6 +10,7 @@ static const cli_opt opts[] = {
 	CLI_OPT_FORMAT("FMT", "xml or tsv"),
 	{"base", 0, "DESIGN", 'b', "for .tsv and .svg input, which carry only holes: take the sheet, "
 	                           "region, spacing, drills and physics from DESIGN"},
+	CLI_OPT_SVG_ORIGIN,
 	CLI_OPT_HELP,
 	{0}};
 
@@ -20,7 +21,6 @@ static void help(void)
 	       "writes it as .xml or .tsv, chosen by OUT's extension or --format.\n"
 	       "-o - writes to standard output (XML unless --format says otherwise).\n\n");
 	cli_opt_help(stdout, opts, 21, NULL);
-	printf("\n`plenum --help` describes --svg-origin for .svg layouts.\n");
 }
 
 int cmd_convert(int argc, char **argv)
@@ -41,6 +41,10 @@ int cmd_convert(int argc, char **argv)
 				return cli_usage("convert", "--format: use xml or tsv");
 			break;
 		case 'b': base = optarg; break;
+		case CLI_KEY_SVG_ORIGIN:
+			if (cli_svg_origin("convert", optarg, &lo))
+				return CLI_USAGE;
+			break;
 		case 'h': help(); return CLI_OK;
 		default: return cli_opt_error("convert", c, argv);
 		}
@@ -61,7 +65,7 @@ int cmd_convert(int argc, char **argv)
 	int have_base = 0;
 	if (base) {
 		have_base = 1;
-		if (cli_load_design(base, &b, NULL) != CLI_OK) {
+		if (cli_load_design(base, &b, &lo) != CLI_OK) {
 			plenum_design_free(&b);
 			return CLI_FAIL;
 		}

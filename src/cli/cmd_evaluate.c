@@ -31,6 +31,7 @@ static const cli_opt opts[] = {
 	{"baseline-seed", 0, "S", 'b', "random layout k of the baseline is the one that `plenum "
 	                               "random --base DESIGN -n COUNT --seed S+k` writes (default 1)"},
 	{"json", 0, NULL, 'J', "one JSON object per design, one a line"},
+	CLI_OPT_SVG_ORIGIN,
 	CLI_OPT_HELP,
 	{0}};
 
@@ -320,6 +321,7 @@ int cmd_evaluate(int argc, char **argv)
 	unsigned nbase = 0;
 	uint64_t base_seed = 1;
 	unsigned long long v;
+	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	cli_getopt g;
 	cli_getopt_init(&g, opts);
 	optind = 1;
@@ -384,6 +386,10 @@ int cmd_evaluate(int argc, char **argv)
 			if (cli_seed("evaluate", optarg, &base_seed))
 				return CLI_USAGE;
 			break;
+		case CLI_KEY_SVG_ORIGIN:
+			if (cli_svg_origin("evaluate", optarg, &lo))
+				return CLI_USAGE;
+			break;
 		case 'h': help(); return CLI_OK;
 		default: return cli_opt_error("evaluate", c, argv);
 		}
@@ -400,7 +406,7 @@ int cmd_evaluate(int argc, char **argv)
 		plenum_design d;
 		plenum_violations viol = PLENUM_VIOLATIONS_INIT;
 		plenum_eval_result r;
-		if (cli_load_design(path, &d, NULL) != CLI_OK) {
+		if (cli_load_design(path, &d, &lo) != CLI_OK) {
 			status = CLI_FAIL;
 			plenum_design_free(&d);
 			continue;

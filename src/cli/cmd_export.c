@@ -16,6 +16,7 @@ static const cli_opt opts[] = {
 	                               "corner (the sheet's lower-left corner) or X,Y of the "
 	                               "design frame with units (-4.5in,-4.5in); never mirrored"},
 	{"units", 0, "U", OPT_UNITS, "Excellon: mm (METRIC, default) or in (INCH)"},
+	CLI_OPT_SVG_ORIGIN,
 	CLI_OPT_HELP,
 	{0}};
 
@@ -42,6 +43,7 @@ int cmd_export(int argc, char **argv)
 	const char *cmd = "export", *output = NULL, *origin = "center";
 	plenum_export_options o = PLENUM_EXPORT_OPTIONS_INIT;
 	int have_format = 0, have_units = 0, c;
+	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	cli_getopt g;
 	cli_getopt_init(&g, opts);
 	optind = 1;
@@ -49,6 +51,10 @@ int cmd_export(int argc, char **argv)
 	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
 		switch (c) {
 		case 'o': output = optarg; break;
+		case CLI_KEY_SVG_ORIGIN:
+			if (cli_svg_origin(cmd, optarg, &lo))
+				return CLI_USAGE;
+			break;
 		case 'h': help(); return CLI_OK;
 		case CLI_KEY_FORMAT:
 			if (plenum_export_format_from_string(&o.format, optarg) < 0)
@@ -91,7 +97,7 @@ int cmd_export(int argc, char **argv)
 	plenum_design d;
 	int rc = CLI_OK;
 	plenum_violations viol = PLENUM_VIOLATIONS_INIT;
-	if (cli_load_design(argv[optind], &d, NULL) != CLI_OK) {
+	if (cli_load_design(argv[optind], &d, &lo) != CLI_OK) {
 		rc = CLI_FAIL;
 		goto done;
 	}

@@ -69,6 +69,7 @@ static const cli_opt opts[] = {
 	{"feed", 0, "RATE", OPT_FEED, "plunge feed for every tool (120mm/min, 4in/min, 2mm/s); "
 	                              "default from the material's chip load"},
 	{"rapid-rate", 0, "RATE", OPT_RAPID, "rapid rate of the time estimate; default 1000mm/min"},
+	CLI_OPT_SVG_ORIGIN,
 	CLI_OPT_HELP,
 	{0}};
 
@@ -154,6 +155,7 @@ int cmd_gcode(int argc, char **argv)
 	plenum_gcode_plan plan = PLENUM_GCODE_PLAN_INIT;
 	int loaded = 0, rc = CLI_OK, c, split = -1;
 	double v;
+	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	cli_getopt g;
 	cli_getopt_init(&g, opts);
 	optind = 1;
@@ -162,6 +164,10 @@ int cmd_gcode(int argc, char **argv)
 		switch (c) {
 		case 'o':
 			output = optarg;
+			break;
+		case CLI_KEY_SVG_ORIGIN:
+			if (cli_svg_origin(cmd, optarg, &lo))
+				return CLI_USAGE;
 			break;
 		case 'h':
 			help();
@@ -301,7 +307,7 @@ int cmd_gcode(int argc, char **argv)
 		return cli_usage(cmd, "--tool-table needs a file name");
 
 	loaded = 1;
-	if ((rc = cli_load_design(argv[optind], &d, NULL)) != CLI_OK)
+	if ((rc = cli_load_design(argv[optind], &d, &lo)) != CLI_OK)
 		goto done;
 	/* the plan once, for its warnings and the number of programs */
 	o.warn = cli_warn_cb;

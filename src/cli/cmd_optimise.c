@@ -39,6 +39,7 @@ static const cli_opt opts[] = {
 	CLI_OPT_QUIET,
 	CLI_OPT_OUTPUT("OUT", "where to write the design; rewritten with the best so far at "
 	                      "least every 30 s"),
+	CLI_OPT_SVG_ORIGIN,
 	CLI_OPT_HELP,
 	{0}};
 
@@ -210,6 +211,7 @@ int cmd_optimise(int argc, char **argv)
 	double time_limit = 0;
 	cli_drill_choice dc = CLI_DRILL_CHOICE_INIT;
 	int c, ds;
+	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	cli_getopt g;
 	cli_getopt_init(&g, opts);
 	optind = 1;
@@ -278,6 +280,10 @@ int cmd_optimise(int argc, char **argv)
 		case 'r': resume = optarg; break;
 		case CLI_KEY_QUIET: quiet = 1; break;
 		case 'o': out = optarg; break;
+		case CLI_KEY_SVG_ORIGIN:
+			if (cli_svg_origin("optimise", optarg, &lo))
+				return CLI_USAGE;
+			break;
 		case 'h': help(); return CLI_OK;
 		default: return cli_opt_error("optimise", c, argv);
 		}
@@ -315,7 +321,7 @@ int cmd_optimise(int argc, char **argv)
 	got_signal = 0;
 	sigaction(SIGINT, &sa, &old_int);
 	sigaction(SIGTERM, &sa, &old_term);
-	if (cli_load_design(path, &d, NULL) != CLI_OK) {
+	if (cli_load_design(path, &d, &lo) != CLI_OK) {
 		status = CLI_FAIL;
 		goto done;
 	}

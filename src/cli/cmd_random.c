@@ -16,6 +16,7 @@ static const cli_opt opts[] = {
 	{"attempts", 0, "N", 'a', "candidate positions to try in all (default 1000 per hole)"},
 	CLI_OPT_FORMAT("FMT", "xml or tsv (default: from OUT's extension)"),
 	CLI_OPT_OUTPUT("OUT", "where to write the design"),
+	CLI_OPT_SVG_ORIGIN,
 	CLI_OPT_HELP,
 	{0}};
 
@@ -42,6 +43,7 @@ int cmd_random(int argc, char **argv)
 	plenum_format fmt = PLENUM_FORMAT_AUTO;
 	cli_drill_choice dc = CLI_DRILL_CHOICE_INIT;
 	int c, st;
+	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	cli_getopt g;
 	cli_getopt_init(&g, opts);
 	optind = 1;
@@ -77,6 +79,10 @@ int cmd_random(int argc, char **argv)
 				return st;
 			break;
 		case 'o': out = optarg; break;
+		case CLI_KEY_SVG_ORIGIN:
+			if (cli_svg_origin("random", optarg, &lo))
+				return CLI_USAGE;
+			break;
 		case 'h': help(); return CLI_OK;
 		default: return cli_opt_error("random", c, argv);
 		}
@@ -94,7 +100,7 @@ int cmd_random(int argc, char **argv)
 	plenum_design d;
 	int status = CLI_OK;
 	if (base) {
-		if (cli_load_design(base, &d, NULL) != CLI_OK) {
+		if (cli_load_design(base, &d, &lo) != CLI_OK) {
 			plenum_design_free(&d);
 			return CLI_FAIL;
 		}

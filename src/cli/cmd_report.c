@@ -30,6 +30,7 @@ static const cli_opt opts[] = {
 	{"data", 0, "DIR", OPT_DATA, "also write each figure's data as TSV files into DIR (made "
 	                             "if missing): summary.tsv holds every number of the summary "
 	                             "page, SI units are named in the headers"},
+	CLI_OPT_SVG_ORIGIN,
 	CLI_OPT_HELP,
 	{0}};
 
@@ -94,6 +95,7 @@ int cmd_report(int argc, char **argv)
 	const char *out = NULL, *track_path = NULL, *data = NULL;
 	unsigned long long v;
 	int c;
+	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	cli_getopt g;
 	cli_getopt_init(&g, opts);
 	optind = 1;
@@ -149,6 +151,10 @@ int cmd_report(int argc, char **argv)
 			break;
 		case OPT_TRACK: track_path = optarg; break;
 		case OPT_DATA: data = optarg; break;
+		case CLI_KEY_SVG_ORIGIN:
+			if (cli_svg_origin(CMD, optarg, &lo))
+				return CLI_USAGE;
+			break;
 		case 'h': help(); return CLI_OK;
 		default: return cli_opt_error(CMD, c, argv);
 		}
@@ -184,7 +190,7 @@ int cmd_report(int argc, char **argv)
 	int have_design = 0, status = CLI_OK;
 	memset(&d, 0, sizeof d);
 	if (design_path) {
-		if (cli_load_design(design_path, &d, NULL) != CLI_OK) {
+		if (cli_load_design(design_path, &d, &lo) != CLI_OK) {
 			status = CLI_FAIL;
 			goto done;
 		}

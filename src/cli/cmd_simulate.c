@@ -34,6 +34,7 @@ static const cli_opt opts[] = {
 	                             "hole, tip position) up to 1 s after that"},
 	CLI_OPT_FORMAT("FMT", "tsv, csv, txt, png, svg or pdf"),
 	CLI_OPT_OUTPUT("OUT", "where to write"),
+	CLI_OPT_SVG_ORIGIN,
 	CLI_OPT_HELP,
 	{0}};
 
@@ -287,6 +288,7 @@ int cmd_simulate(int argc, char **argv)
 	out_format fmt = OUT_TSV;
 	const char *out = NULL;
 	int c;
+	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	cli_getopt g;
 	cli_getopt_init(&g, opts);
 	optind = 1;
@@ -364,6 +366,10 @@ int cmd_simulate(int argc, char **argv)
 			have_format = 1;
 			break;
 		case 'o': out = optarg; break;
+		case CLI_KEY_SVG_ORIGIN:
+			if (cli_svg_origin("simulate", optarg, &lo))
+				return CLI_USAGE;
+			break;
 		case 'h': help(); return CLI_OK;
 		default: return cli_opt_error("simulate", c, argv);
 		}
@@ -399,7 +405,7 @@ int cmd_simulate(int argc, char **argv)
 	run b = {PLENUM_TRAJECTORY_INIT, PLENUM_EVENTS_INIT, 0, 0};
 	int status = CLI_FAIL;
 	plenum_stop why;
-	if (cli_load_design(argv[optind], &d, NULL) != CLI_OK)
+	if (cli_load_design(argv[optind], &d, &lo) != CLI_OK)
 		goto done;
 	if (!have_damping)
 		mo.damping_q = plenum_design_quality(&d);

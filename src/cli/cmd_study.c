@@ -23,6 +23,9 @@ static const cli_opt opts[] = {
 	                "node under MPI)"),
 	{"cell", 0, "NAME", 'c', "compute only this cell (a name from DIR/cells)"},
 	CLI_OPT_QUIET,
+	/* Accepted and checked, as when main took it from every command, but
+	 * not listed: the study reads its base design without it reads no .svg layout. */
+	{"svg-origin", 0, "X,Y", CLI_KEY_SVG_ORIGIN, NULL},
 	CLI_OPT_HELP,
 	{0}};
 
@@ -162,6 +165,11 @@ int cmd_study(int argc, char **argv)
 			break;
 		case 'c': only = optarg; break;
 		case CLI_KEY_QUIET: quiet = 1; break;
+		case CLI_KEY_SVG_ORIGIN: {
+			plenum_load_options unused = PLENUM_LOAD_OPTIONS_INIT;
+			status = cli_svg_origin("study", optarg, &unused);
+			break;
+		}
 		default: status = rank0 ? cli_opt_error("study", c, argv) : CLI_USAGE; break;
 		}
 	}

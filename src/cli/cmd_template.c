@@ -24,6 +24,7 @@ static const cli_opt opts[] = {
 	CLI_OPT_PRESSURE("the valve setting the key page prints, above ambient (Pa, kPa, mmH2O, "
 	                 "inH2O); default: plenum evaluate's recommended setting for a "
 	                 "compressor behind a valve"),
+	CLI_OPT_SVG_ORIGIN,
 	CLI_OPT_HELP,
 	{0}};
 
@@ -59,6 +60,7 @@ int cmd_template(int argc, char **argv)
 	double pressure = -1.0;
 	int have_format = 0, have_dpi = 0, c;
 	unsigned long long v;
+	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	cli_getopt g;
 	cli_getopt_init(&g, opts);
 	optind = 1;
@@ -67,6 +69,10 @@ int cmd_template(int argc, char **argv)
 		switch (c) {
 		case 'o':
 			output = optarg;
+			break;
+		case CLI_KEY_SVG_ORIGIN:
+			if (cli_svg_origin(cmd, optarg, &lo))
+				return CLI_USAGE;
 			break;
 		case 'h':
 			help();
@@ -131,7 +137,7 @@ int cmd_template(int argc, char **argv)
 
 	plenum_design d;
 	int rc = CLI_OK;
-	if (cli_load_design(argv[optind], &d, NULL) != CLI_OK) {
+	if (cli_load_design(argv[optind], &d, &lo) != CLI_OK) {
 		rc = CLI_FAIL;
 		goto done;
 	}

@@ -42,6 +42,9 @@ static const cli_opt opts[] = {
 	{"reflection", 0, "R", O_REFLECTION, "second-blob flux ratio that marks a reflection "
 	                                     "(default 0.5)"},
 	{"min-area", 0, "N", O_MIN_AREA, "blobs of fewer pixels are noise (default 3)"},
+	/* Accepted and checked, as when main took it from every command, but
+	 * not listed: track reads no .svg layout. */
+	{"svg-origin", 0, "X,Y", CLI_KEY_SVG_ORIGIN, NULL},
 	CLI_OPT_HELP,
 	{0}};
 
@@ -323,6 +326,12 @@ int cmd_track(int argc, char **argv)
 				return cli_usage(CMD, "--min-area: at least 1 pixel");
 			o.frame.min_area = (size_t)u;
 			break;
+		case CLI_KEY_SVG_ORIGIN: {
+			plenum_load_options unused = PLENUM_LOAD_OPTIONS_INIT;
+			if (cli_svg_origin(CMD, optarg, &unused))
+				return CLI_USAGE;
+			break;
+		}
 		case 'h':
 			help();
 			return CLI_OK;

@@ -37,7 +37,8 @@ const cli_command cli_commands[] = {
 	{NULL, NULL, NULL}
 };
 
-/* plenum's own options, which main takes as the first argument. */
+/* plenum's own options, which main takes as the first argument, and
+ * --svg-origin, which every command that reads designs takes. */
 static const cli_opt opts[] = {
 	CLI_OPT_HELP,
 	{"version", 0, NULL, 'V', "show the version"},
@@ -88,34 +89,6 @@ int main(int argc, char **argv)
 	 * for the rest, an interrupted write leaves no temporary file behind. */
 	signal(SIGINT, on_signal);
 	signal(SIGTERM, on_signal);
-	/* --svg-origin applies wherever a design is read, so it is taken out
-	 * of the arguments here rather than in every command's table. */
-	int n = 2;
-	for (int i = 2; i < argc; i++) {
-		const char *a = argv[i], *val = NULL;
-		if (!strcmp(a, "--")) {
-			while (i < argc)
-				argv[n++] = argv[i++];
-			break;
-		}
-		if (!strcmp(a, "--svg-origin")) {
-			if (i + 1 >= argc)
-				return cli_usage(argv[1], "--svg-origin needs a value X,Y");
-			val = argv[++i];
-		} else if (!strncmp(a, "--svg-origin=", 13)) {
-			val = a + 13;
-		}
-		if (!val) {
-			argv[n++] = argv[i];
-			continue;
-		}
-		if (cli_qty_pair(argv[1], "--svg-origin", val, PLENUM_QTY_LENGTH, &cli_svg_origin_x,
-		                 &cli_svg_origin_y))
-			return CLI_USAGE;
-		cli_has_svg_origin = 1;
-	}
-	argv[n] = NULL;
-	argc = n;
 	for (const cli_command *c = cli_commands; c->name; c++) {
 		if (strcmp(c->name, argv[1]))
 			continue;
