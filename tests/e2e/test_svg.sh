@@ -66,6 +66,36 @@ run convert "$D/inkscape-layers.svg" -o "$T/s.xml" --svg-origin 140mm,135mm
 same_holes "$T/s.tsv" "$T/s.xml" "$D/inkscape-layers.expected.tsv" 10 10
 end
 
+# Each command that reads designs takes --svg-origin in its own options and
+# hands it to the reader: an .svg layout read with an origin gives the bytes
+# its converted design gives.
+begin svg_origin_every_command
+run convert "$D/inkscape-px.svg" -o "$T/o.xml" --svg-origin 4in,4in
+expect_status 0
+for c in "export %s --format csv -o -" "gcode %s --tool-length same -o -" \
+	"template %s --format svg --force -o -" "simulate %s --duration 1s --start 1mm,1mm -o -" \
+	"check %s"; do
+	# shellcheck disable=SC2059,SC2046
+	run $(printf "$c" "$D/inkscape-px.svg") --svg-origin=4in,4in
+	expect_status 0
+	sed "s|$D/inkscape-px.svg|DESIGN|" "$T/out" > "$T/a"
+	# shellcheck disable=SC2059,SC2046
+	run $(printf "$c" "$T/o.xml")
+	sed "s|$T/o.xml|DESIGN|" "$T/out" > "$T/b"
+	cmp -s "$T/a" "$T/b" || fail "${c%% *} with --svg-origin differs from the converted design"
+done
+for c in calibrate check convert evaluate export gcode optimise random report simulate template; do
+	run "$c" --svg-origin 4in
+	expect_status 2
+	expect_err "plenum $c: --svg-origin: expected two values separated by a comma, got '4in'"
+	run "$c" --svg-origin
+	expect_status 2
+	expect_err "plenum $c: --svg-origin needs a value X,Y"
+	run "$c" --help
+	expect_out "  --svg-origin X,Y"
+done
+end
+
 # --- refusals: exit 1, element and line named, no output ---
 
 # refused FILE TEXT...: converting FILE fails with each TEXT on stderr.
