@@ -26,7 +26,7 @@ typedef struct {
 typedef struct {
 	const char *name;  /* --name; NULL for a positional argument, listed in --help only */
 	char short_name;   /* -x as well, or 0; its key must be the same letter */
-	const char *arg;   /* its value in --help ("FILE"); NULL for a flag that takes none */
+	const char *arg;   /* its value in --help ("FILE"), and it takes one; NULL for a flag */
 	int key;           /* what getopt_long returns for it */
 	const char *help;  /* one paragraph, wrapped by cli_opt_help; NULL: accepted, not listed */
 } cli_opt;
@@ -86,8 +86,10 @@ int cli_opt_error(const char *cmd, int c, char **argv);
 /* The width of --help: no line is longer. */
 #define CLI_HELP_WIDTH 80
 /* Gives an entry's help text the values known only when --help runs (a
- * default of the library, the number of cores): writes it into buf and
- * returns buf, or returns NULL to print the table's text as it stands. */
+ * default of the library, the number of cores): the command keeps such a
+ * text in its table as a printf format and snprintf's it into buf with
+ * those values, returning buf; it returns NULL for an entry to print as
+ * it stands (where a '%' is just a '%'). */
 typedef const char *(*cli_help_fill)(const cli_opt *o, char *buf, size_t n);
 /* Prints the listed entries of opts to f as --help does: "  -o, --output FILE"
  * and the help from column col, wrapped at CLI_HELP_WIDTH; the help starts
