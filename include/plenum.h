@@ -22,6 +22,7 @@
 #include "plenum/rng.h"
 #include "plenum/random.h"
 #include "plenum/optimise.h"
+#include "plenum/order.h"
 #include "plenum/gcode.h"
 #include "plenum/render.h"
 #include "plenum/track.h"

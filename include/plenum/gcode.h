@@ -31,6 +31,7 @@
 #include "common.h"
 #include "design.h"
 #include "design_io.h"
+#include "order.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -259,28 +260,10 @@ int plenum_gcode_one_program(const plenum_gcode_plan *plan, const plenum_gcode_o
 int plenum_gcode_tool_table(plenum_buf *out, const plenum_gcode_plan *plan,
                             const plenum_gcode_options *opts);
 
-/* The drilling order of d's holes by the rules of plenum_gcode_plan_make
- * (one tool per drill, smallest diameter first; within a tool nearest
- * neighbour from where the machine is, then 2-opt), starting at
- * (start_x, start_y) of the design frame, for any design, valid or not.
- * From (0, 0), the sheet centre, it is the order of every program
- * whatever its origin, and the numbering of the template.
- * order receives d->nholes hole indices. */
-int plenum_gcode_drill_order(size_t *order, const plenum_design *d, double start_x,
-                             double start_y);
-
-/* Orders points: nearest neighbour from (start_x, start_y), then 2-opt on
- * the open path (the start fixed, the end free), both deterministic.
- * xy holds n (x, y) pairs; order receives a permutation of 0..n-1.
- * nn_length and length (either may be NULL) receive the path lengths of the
- * nearest-neighbour order and of the final one, from the start point. */
-int plenum_gcode_order_points(size_t *order, const double *xy, size_t n,
-                              double start_x, double start_y,
-                              double *nn_length, double *length);
-/* Length of the path from (start_x, start_y) through xy in the given order
- * (order NULL: 0..n-1). */
-double plenum_gcode_path_length(const double *xy, const size_t *order, size_t n,
-                                double start_x, double start_y);
+/* The drilling order (order.h), under the names of plenum 0.1. */
+#define plenum_gcode_drill_order plenum_order_holes
+#define plenum_gcode_order_points plenum_order_points
+#define plenum_gcode_path_length plenum_order_path_length
 
 /* Parses a feed rate: a length per minute or per second ("120mm/min",
  * "4.5in/min", "2mm/s") into m/s.  Returns 0 or PLENUM_EINPUT. */

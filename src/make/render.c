@@ -1,6 +1,6 @@
 /* src/make/render.c: the 1:1 drilling template (include/plenum/render.h): page
  * layout, tiling with seams clear of the array, the drilling order of
- * `plenum gcode` (gcode.h), and the drawing itself with cairo.  The paper's
+ * `plenum gcode` (order.h), and the drawing itself with cairo.  The paper's
  * own template (Appendix II) was in pixels with every hole the same size
  * (DESIGN.md, defect 8); here every length is true. */
 #include <math.h>
@@ -15,7 +15,7 @@
 #include "plenum/design_io.h"
 #include "plenum/drill.h"
 #include "plenum/evaluate.h"
-#include "plenum/gcode.h"
+#include "plenum/order.h"
 #include "plenum/render.h"
 #include "plenum/units.h"
 #include "make/render_internal.h"
@@ -447,7 +447,7 @@ int plenum_template_hole_numbers(int *number, const plenum_design *d)
 	size_t *order = malloc(d->nholes * sizeof *order);
 	if (!order)
 		return oom();
-	int rc = plenum_gcode_drill_order(order, d, 0.0, 0.0);
+	int rc = plenum_order_holes(order, d, 0.0, 0.0);
 	if (rc == 0)
 		for (size_t k = 0; k < d->nholes; k++)
 			number[order[k]] = (int)k + 1;

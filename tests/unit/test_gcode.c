@@ -82,11 +82,11 @@ static void TEST_ordering_never_longer(void)
 			size_t *order = malloc(n * sizeof *order);
 			random_points(xy, n, seed * 100 + n);
 			double nn = -1, len = -1;
-			CHECK_EQ_INT(plenum_gcode_order_points(order, xy, n, 0.07, -0.06, &nn, &len), 0);
+			CHECK_EQ_INT(plenum_order_points(order, xy, n, 0.07, -0.06, &nn, &len), 0);
 			CHECK_MSG(is_permutation(order, n), "n=%zu seed=%llu: not every point exactly once", n,
 			          (unsigned long long)seed);
 			CHECK_MSG(len <= nn + 1e-12, "n=%zu: 2-opt %.9g longer than nearest neighbour %.9g", n, len, nn);
-			CHECK_NEAR(len, plenum_gcode_path_length(xy, order, n, 0.07, -0.06), 1e-12);
+			CHECK_NEAR(len, plenum_order_path_length(xy, order, n, 0.07, -0.06), 1e-12);
 			/* the grid search finds the same tour as brute force */
 			CHECK_NEAR(nn, brute_nn_length(xy, n, 0.07, -0.06), 1e-12);
 			gained += nn - len;
@@ -122,17 +122,17 @@ static void TEST_ordering_degenerate(void)
 	double same[8] = {0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01};
 	size_t order[4];
 	double nn, len;
-	CHECK_EQ_INT(plenum_gcode_order_points(order, same, 4, 0, 0, &nn, &len), 0);
+	CHECK_EQ_INT(plenum_order_points(order, same, 4, 0, 0, &nn, &len), 0);
 	CHECK(is_permutation(order, 4));
 	CHECK_NEAR(len, hypot(0.01, 0.01), 1e-15);
 	double line[8] = {0.03, 0, 0.01, 0, 0.04, 0, 0.02, 0};
-	CHECK_EQ_INT(plenum_gcode_order_points(order, line, 4, 0, 0, &nn, &len), 0);
+	CHECK_EQ_INT(plenum_order_points(order, line, 4, 0, 0, &nn, &len), 0);
 	CHECK_EQ_INT(order[0], 1);
 	CHECK_EQ_INT(order[1], 3);
 	CHECK_EQ_INT(order[2], 0);
 	CHECK_EQ_INT(order[3], 2);
 	CHECK_NEAR(len, 0.04, 1e-15);
-	CHECK_EQ_INT(plenum_gcode_order_points(order, line, 0, 0, 0, &nn, &len), 0);
+	CHECK_EQ_INT(plenum_order_points(order, line, 0, 0, 0, &nn, &len), 0);
 	CHECK_NEAR(len, 0, 0);
 }
 
@@ -604,14 +604,14 @@ static void TEST_split_programs(void)
 	plenum_design_free(&d);
 }
 
-/* The template numbers its holes by plenum_gcode_drill_order from the
+/* The template numbers its holes by plenum_order_holes from the
  * sheet centre (src/make/render.c); every program drills in that order. */
 static void TEST_order_independent_of_origin(void)
 {
 	plenum_design d;
 	small_design(&d);
 	size_t want[7];
-	CHECK_EQ_INT(plenum_gcode_drill_order(want, &d, 0.0, 0.0), 0);
+	CHECK_EQ_INT(plenum_order_holes(want, &d, 0.0, 0.0), 0);
 	for (int origin = 0; origin < 3; origin++) {
 		plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
 		o.origin = (plenum_gcode_origin)origin;
