@@ -24,6 +24,7 @@
 #include "plenum/optimise.h"
 #include "plenum/order.h"
 #include "plenum/gcode.h"
+#include "plenum/paper.h"
 #include "plenum/render.h"
 #include "plenum/track.h"
 #include "plenum/model.h"

@@ -20,29 +20,11 @@
 #include <stdint.h>
 #include "common.h"
 #include "design.h"
+#include "paper.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/* Paper sizes (portrait).  PLENUM_PAPER_CUSTOM is a size typed as WxH. */
-typedef enum {
-	PLENUM_PAPER_LETTER,  /* "letter": 8.5 x 11 in */
-	PLENUM_PAPER_A4,      /* "a4": 210 x 297 mm */
-	PLENUM_PAPER_A3,      /* "a3": 297 x 420 mm */
-	PLENUM_PAPER_TABLOID, /* "tabloid": 11 x 17 in */
-	PLENUM_PAPER_LEGAL,   /* "legal": 8.5 x 14 in */
-	PLENUM_PAPER_CUSTOM   /* "custom": width and height given */
-} plenum_paper;
-const char *plenum_paper_to_string(plenum_paper p);
-/* Accepts the names above in any case (not "custom"). */
-int plenum_paper_from_string(plenum_paper *out, const char *s);
-/* Portrait size of a named paper, m.  Returns 0 or PLENUM_EINPUT (custom). */
-int plenum_paper_size(plenum_paper p, double *width, double *height);
-/* Parses a --paper value: a name, or WxH with units ("210mmx297mm",
- * "8.5x11in": a unit on the height alone applies to both).  A custom size
- * must lie between 140 mm and 5 m on each side. */
-int plenum_paper_parse(plenum_paper *paper, double *width, double *height, const char *text);
 
 typedef enum {
 	PLENUM_TEMPLATE_PDF, /* "pdf": pages at the paper size, tiled if needed */

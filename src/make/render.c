@@ -16,6 +16,7 @@
 #include "plenum/drill.h"
 #include "plenum/evaluate.h"
 #include "plenum/order.h"
+#include "plenum/paper.h"
 #include "plenum/render.h"
 #include "plenum/units.h"
 #include "make/render_internal.h"
@@ -64,105 +65,6 @@
 #define GLYPH_ARROW (9 * MM)
 
 /* ---- enums ---- */
-
-static const struct {
-	const char *name;
-	double w, h;
-} papers[] = {
-	[PLENUM_PAPER_LETTER] = {"letter", 8.5 * INCH, 11 * INCH},
-	[PLENUM_PAPER_A4] = {"a4", 0.210, 0.297},
-	[PLENUM_PAPER_A3] = {"a3", 0.297, 0.420},
-	[PLENUM_PAPER_TABLOID] = {"tabloid", 11 * INCH, 17 * INCH},
-	[PLENUM_PAPER_LEGAL] = {"legal", 8.5 * INCH, 14 * INCH},
-	[PLENUM_PAPER_CUSTOM] = {"custom", 0, 0},
-};
-
-const char *plenum_paper_to_string(plenum_paper p)
-{
-	if ((unsigned)p > PLENUM_PAPER_CUSTOM)
-		return "unknown";
-	return papers[p].name;
-}
-
-int plenum_paper_from_string(plenum_paper *out, const char *s)
-{
-	for (int p = 0; p < PLENUM_PAPER_CUSTOM; p++)
-		if (s && !strcasecmp(s, papers[p].name)) {
-			*out = (plenum_paper)p;
-			return 0;
-		}
-	return plenum_error(PLENUM_EINPUT,
-	                    "unknown paper '%s': use letter, a4, a3, tabloid, legal or WxH "
-	                    "(for example 8.5x11in or 210mmx297mm)", s ? s : "");
-}
-
-int plenum_paper_size(plenum_paper p, double *width, double *height)
-{
-	if ((unsigned)p >= PLENUM_PAPER_CUSTOM)
-		return plenum_error(PLENUM_EINPUT, "a custom paper has no fixed size");
-	*width = papers[p].w;
-	*height = papers[p].h;
-	return 0;
-}
-
-#define PAPER_SIDE_MIN (140 * MM)
-#define PAPER_SIDE_MAX 5.0
-
-int plenum_paper_parse(plenum_paper *paper, double *width, double *height, const char *text)
-{
-	plenum_paper p;
-	if (!text || !*text)
-		return plenum_error(PLENUM_EINPUT, "empty paper size");
-	if (plenum_paper_from_string(&p, text) == 0) {
-		*paper = p;
-		return plenum_paper_size(p, width, height);
-	}
-	const char *x = NULL;
-	for (const char *c = text; *c; c++)
-		if (*c == 'x' || *c == 'X') {
-			if (x)
-				return plenum_paper_from_string(&p, text);
-			x = c;
-		}
-	if (!x || x == text || !x[1])
-		return plenum_paper_from_string(&p, text);
-	char left[64], right[64];
-	size_t nl = (size_t)(x - text), nr = strlen(x + 1);
-	if (nl >= sizeof left || nr >= sizeof right)
-		return plenum_error(PLENUM_EINPUT, "paper size '%s' is too long", text);
-	memcpy(left, text, nl);
-	left[nl] = '\0';
-	memcpy(right, x + 1, nr + 1);
-	double w, h, bare;
-	/* plenum_error_prefix, not plenum_error(..., plenum_error_message()):
-	 * formatting the last error into itself garbles it */
-	if (plenum_parse_quantity(&h, right, PLENUM_QTY_LENGTH) < 0) {
-		plenum_error_prefix("paper height '%s'", right);
-		return PLENUM_EINPUT;
-	}
-	if (plenum_parse_number(&bare, left) == 0) {
-		/* "8.5x11in": the height's unit serves both */
-		const char *u = right + nr;
-		while (u > right && ((u[-1] >= 'a' && u[-1] <= 'z') || (u[-1] >= 'A' && u[-1] <= 'Z')))
-			u--;
-		char joined[140];
-		snprintf(joined, sizeof joined, "%s%s", left, u);
-		if (plenum_parse_quantity(&w, joined, PLENUM_QTY_LENGTH) < 0) {
-			plenum_error_prefix("paper width '%s'", left);
-			return PLENUM_EINPUT;
-		}
-	} else if (plenum_parse_quantity(&w, left, PLENUM_QTY_LENGTH) < 0) {
-		plenum_error_prefix("paper width '%s'", left);
-		return PLENUM_EINPUT;
-	}
-	if (!(w >= PAPER_SIDE_MIN && w <= PAPER_SIDE_MAX && h >= PAPER_SIDE_MIN && h <= PAPER_SIDE_MAX))
-		return plenum_error(PLENUM_EINPUT, "paper size '%s': each side must lie between 140 mm and 5 m",
-		                    text);
-	*paper = PLENUM_PAPER_CUSTOM;
-	*width = w;
-	*height = h;
-	return 0;
-}
 
 static const char *const format_names[] = {"pdf", "svg", "png"};
 
@@ -1598,8 +1500,8 @@ static int make_layout(layout *L, const plenum_design *d, const plenum_template_
 		                    L->o.margin / MM);
 	if (L->o.paper != PLENUM_PAPER_CUSTOM)
 		plenum_paper_size(L->o.paper, &L->o.paper_width, &L->o.paper_height);
-	if (!(L->o.paper_width >= PAPER_SIDE_MIN && L->o.paper_width <= PAPER_SIDE_MAX &&
-	      L->o.paper_height >= PAPER_SIDE_MIN && L->o.paper_height <= PAPER_SIDE_MAX))
+	if (!(L->o.paper_width >= PLENUM_PAPER_SIDE_MIN && L->o.paper_width <= PLENUM_PAPER_SIDE_MAX &&
+	      L->o.paper_height >= PLENUM_PAPER_SIDE_MIN && L->o.paper_height <= PLENUM_PAPER_SIDE_MAX))
 		return plenum_error(PLENUM_EINPUT, "each side of the paper must lie between 140 mm and 5 m");
 	if (L->o.paper == PLENUM_PAPER_CUSTOM)
 		fmt(L->paper_name, sizeof L->paper_name, "%.1f x %.1f mm paper", L->o.paper_width / MM,
