@@ -25,6 +25,7 @@
 #include "plenum/order.h"
 #include "plenum/gcode.h"
 #include "plenum/paper.h"
+#include "plenum/surface.h"
 #include "plenum/render.h"
 #include "plenum/track.h"
 #include "plenum/model.h"

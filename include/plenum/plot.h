@@ -23,12 +23,18 @@
 #include <stddef.h>
 #include "common.h"
 #include "metrics.h"
+#include "surface.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-typedef enum { PLENUM_PLOT_PNG, PLENUM_PLOT_SVG, PLENUM_PLOT_PDF } plenum_plot_format;
+/* A canvas's format: the one enum of surface.h, under the plot's names. */
+typedef plenum_surface_format plenum_plot_format;
+#define PLENUM_PLOT_PNG PLENUM_SURFACE_PNG
+#define PLENUM_PLOT_SVG PLENUM_SURFACE_SVG
+#define PLENUM_PLOT_PDF PLENUM_SURFACE_PDF
+/* The names in lower case: "png", "svg", "pdf". */
 const char *plenum_plot_format_to_string(plenum_plot_format f);
 int plenum_plot_format_from_string(plenum_plot_format *out, const char *s);
 

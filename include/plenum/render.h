@@ -21,16 +21,20 @@
 #include "common.h"
 #include "design.h"
 #include "paper.h"
+#include "surface.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-typedef enum {
-	PLENUM_TEMPLATE_PDF, /* "pdf": pages at the paper size, tiled if needed */
-	PLENUM_TEMPLATE_SVG, /* "svg": one page, sizes in mm, the design inside */
-	PLENUM_TEMPLATE_PNG  /* "png": one page at options.dpi, with a pHYs chunk */
-} plenum_template_format;
+/* A template's format: the one enum of surface.h, under the template's
+ * names.  "pdf": pages at the paper size, tiled if needed; "svg": one page,
+ * sizes in mm, the design inside; "png": one page at options.dpi, with a
+ * pHYs chunk.  The names are taken in any case. */
+typedef plenum_surface_format plenum_template_format;
+#define PLENUM_TEMPLATE_PDF PLENUM_SURFACE_PDF
+#define PLENUM_TEMPLATE_SVG PLENUM_SURFACE_SVG
+#define PLENUM_TEMPLATE_PNG PLENUM_SURFACE_PNG
 const char *plenum_template_format_to_string(plenum_template_format f);
 int plenum_template_format_from_string(plenum_template_format *out, const char *s);
 /* The format named by path's extension; returns 0 or PLENUM_EINPUT. */

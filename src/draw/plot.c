@@ -1,8 +1,8 @@
-/* src/draw/plot.c: canvases and axes over cairo (PNG, SVG, PDF), written through
- * memory and committed atomically.  Ticks at 1, 2 or 5 times a power of
- * ten (Heckbert, "Nice numbers for graph labels", Graphics Gems, 1990). */
+/* src/draw/plot.c: canvases and axes over cairo (PNG, SVG, PDF), drawn on the
+ * one surface module (draw/surface.c), so written through memory and
+ * committed atomically.  Ticks at 1, 2 or 5 times a power of ten (Heckbert,
+ * "Nice numbers for graph labels", Graphics Gems, 1990). */
 #include <cairo-pdf.h>
-#include <cairo-svg.h>
 #include <cairo.h>
 #include <math.h>
 #include <stdio.h>
@@ -10,44 +10,32 @@
 #include <string.h>
 #include "plenum/common.h"
 #include "plenum/plot.h"
+#include "draw/surface_internal.h"
 
 #define PNG_SCALE 2.0
 
 struct plenum_canvas {
-	plenum_plot_format fmt;
+	plenum_surface_ s;
 	double width, height;
-	cairo_surface_t *surface;
-	cairo_t *cr;
-	plenum_buf data;
 	int saved;
 };
 
 const char *plenum_plot_format_to_string(plenum_plot_format f)
 {
-	switch (f) {
-	case PLENUM_PLOT_PNG: return "png";
-	case PLENUM_PLOT_SVG: return "svg";
-	case PLENUM_PLOT_PDF: return "pdf";
-	}
-	return "unknown";
+	return plenum_surface_format_to_string(f);
 }
 
+/* The names in lower case only, as a plot format always took them. */
 int plenum_plot_format_from_string(plenum_plot_format *out, const char *s)
 {
-	static const plenum_plot_format all[] = {PLENUM_PLOT_PNG, PLENUM_PLOT_SVG, PLENUM_PLOT_PDF};
-	for (size_t i = 0; s && i < 3; i++)
-		if (!strcmp(s, plenum_plot_format_to_string(all[i]))) {
-			*out = all[i];
-			return 0;
-		}
+	plenum_surface_format f;
+	if (s && plenum_surface_format_from_string(&f, s) == 0 &&
+	    !strcmp(s, plenum_surface_format_to_string(f))) {
+		*out = f;
+		return 0;
+	}
 	return plenum_error(PLENUM_EINPUT, "unknown plot format '%s' (expected png, svg or pdf)",
 	                    s ? s : "");
-}
-
-static cairo_status_t to_buf(void *closure, const unsigned char *data, unsigned int len)
-{
-	return plenum_buf_append(closure, data, len) < 0 ? CAIRO_STATUS_WRITE_ERROR
-	                                                 : CAIRO_STATUS_SUCCESS;
 }
 
 int plenum_canvas_new(plenum_canvas **out, plenum_plot_format fmt, double width, double height)
@@ -58,98 +46,65 @@ int plenum_canvas_new(plenum_canvas **out, plenum_plot_format fmt, double width,
 	plenum_canvas *c = calloc(1, sizeof *c);
 	if (!c)
 		return plenum_error(PLENUM_ENOMEM, "out of memory");
-	c->fmt = fmt;
 	c->width = width;
 	c->height = height;
-	switch (fmt) {
-	case PLENUM_PLOT_PDF:
-		c->surface = cairo_pdf_surface_create_for_stream(to_buf, &c->data, width, height);
-		break;
-	case PLENUM_PLOT_SVG:
-		c->surface = cairo_svg_surface_create_for_stream(to_buf, &c->data, width, height);
-		break;
-	case PLENUM_PLOT_PNG:
-		c->surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil(width * PNG_SCALE),
-		                                        (int)ceil(height * PNG_SCALE));
-		break;
-	}
-	if (!c->surface || cairo_surface_status(c->surface) != CAIRO_STATUS_SUCCESS) {
+	double scale = fmt == PLENUM_PLOT_PNG ? PNG_SCALE : 1.0;
+	int rc = plenum_surface_open_(&c->s, fmt, width * scale, height * scale);
+	if (rc < 0) {
 		plenum_canvas_free(c);
-		return plenum_error(PLENUM_ENOMEM, "cairo could not make a %s surface",
-		                    plenum_plot_format_to_string(fmt));
-	}
-	c->cr = cairo_create(c->surface);
-	if (cairo_status(c->cr) != CAIRO_STATUS_SUCCESS) {
-		plenum_canvas_free(c);
-		return plenum_error(PLENUM_ENOMEM, "cairo could not make a context");
+		return rc;
 	}
 	if (fmt == PLENUM_PLOT_PNG)
-		cairo_scale(c->cr, PNG_SCALE, PNG_SCALE);
+		cairo_scale(c->s.cr, PNG_SCALE, PNG_SCALE);
 	/* cairo stamps a PDF with the clock's time unless told otherwise. */
 	if (fmt == PLENUM_PLOT_PDF)
-		cairo_pdf_surface_set_metadata(c->surface, CAIRO_PDF_METADATA_CREATE_DATE, "");
+		cairo_pdf_surface_set_metadata(c->s.surface, CAIRO_PDF_METADATA_CREATE_DATE, "");
 	/* A white page (PNG has no page colour of its own). */
-	cairo_set_source_rgb(c->cr, 1, 1, 1);
-	cairo_paint(c->cr);
-	cairo_select_font_face(c->cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+	cairo_set_source_rgb(c->s.cr, 1, 1, 1);
+	cairo_paint(c->s.cr);
+	cairo_select_font_face(c->s.cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
 	*out = c;
 	return 0;
 }
 
 int plenum_canvas_next_page(plenum_canvas *c)
 {
-	if (c->fmt != PLENUM_PLOT_PDF)
+	if (c->s.format != PLENUM_PLOT_PDF)
 		return plenum_error(PLENUM_EINPUT, "only a PDF has more than one page");
-	cairo_show_page(c->cr);
-	cairo_set_source_rgb(c->cr, 1, 1, 1);
-	cairo_paint(c->cr);
+	cairo_show_page(c->s.cr);
+	cairo_set_source_rgb(c->s.cr, 1, 1, 1);
+	cairo_paint(c->s.cr);
 	return 0;
 }
 
-/* Ends the drawing and leaves the file's bytes in c->data. */
-static int finish(plenum_canvas *c)
+/* A canvas is saved once. */
+static int save_once(plenum_canvas *c)
 {
 	if (c->saved)
 		return plenum_error(PLENUM_EINPUT, "the canvas was saved already");
 	c->saved = 1;
-	if (cairo_status(c->cr) != CAIRO_STATUS_SUCCESS)
-		return plenum_error(PLENUM_EIO, "cairo: %s", cairo_status_to_string(cairo_status(c->cr)));
-	cairo_destroy(c->cr);
-	c->cr = NULL;
-	if (c->fmt == PLENUM_PLOT_PNG) {
-		cairo_status_t st = cairo_surface_write_to_png_stream(c->surface, to_buf, &c->data);
-		if (st != CAIRO_STATUS_SUCCESS)
-			return plenum_error(PLENUM_EIO, "cairo: %s", cairo_status_to_string(st));
-	} else {
-		cairo_surface_finish(c->surface);
-		cairo_status_t st = cairo_surface_status(c->surface);
-		if (st != CAIRO_STATUS_SUCCESS)
-			return plenum_error(PLENUM_EIO, "cairo: %s", cairo_status_to_string(st));
-	}
 	return 0;
 }
 
 int plenum_canvas_save(plenum_canvas *c, const char *path)
 {
-	int rc = finish(c);
-	return rc < 0 ? rc : plenum_write_file_atomic(path, c->data.data, c->data.len);
+	int rc = save_once(c);
+	return rc < 0 ? rc : plenum_surface_save_(&c->s, path);
 }
 
 int plenum_canvas_finish(plenum_canvas *c, plenum_buf *out)
 {
-	int rc = finish(c);
-	return rc < 0 ? rc : plenum_buf_append(out, c->data.data, c->data.len);
+	int rc = save_once(c);
+	if (rc >= 0)
+		rc = plenum_surface_finish_(&c->s);
+	return rc < 0 ? rc : plenum_buf_append(out, c->s.data.data, c->s.data.len);
 }
 
 void plenum_canvas_free(plenum_canvas *c)
 {
 	if (!c)
 		return;
-	if (c->cr)
-		cairo_destroy(c->cr);
-	if (c->surface)
-		cairo_surface_destroy(c->surface);
-	plenum_buf_free(&c->data);
+	plenum_surface_close_(&c->s);
 	free(c);
 }
 
@@ -166,7 +121,7 @@ void plenum_plot_release_caches(void)
 
 double plenum_canvas_width(const plenum_canvas *c) { return c->width; }
 double plenum_canvas_height(const plenum_canvas *c) { return c->height; }
-void *plenum_canvas_cairo(plenum_canvas *c) { return c->cr; }
+void *plenum_canvas_cairo(plenum_canvas *c) { return c->s.cr; }
 
 /* ---- document information ---- */
 
@@ -203,11 +158,11 @@ int plenum_canvas_set_info(plenum_canvas *c, const char *title, const char *crea
 	if (date && *date && !iso8601(date))
 		return plenum_error(PLENUM_EINPUT, "date '%s' is not ISO 8601 (YYYY-MM-DD[Thh:mm[:ss][Z]])",
 		                    date);
-	if (c->fmt != PLENUM_PLOT_PDF)
+	if (c->s.format != PLENUM_PLOT_PDF)
 		return 0;
-	cairo_pdf_surface_set_metadata(c->surface, CAIRO_PDF_METADATA_TITLE, title ? title : "");
-	cairo_pdf_surface_set_metadata(c->surface, CAIRO_PDF_METADATA_CREATOR, creator ? creator : "");
-	cairo_pdf_surface_set_metadata(c->surface, CAIRO_PDF_METADATA_CREATE_DATE, date ? date : "");
+	cairo_pdf_surface_set_metadata(c->s.surface, CAIRO_PDF_METADATA_TITLE, title ? title : "");
+	cairo_pdf_surface_set_metadata(c->s.surface, CAIRO_PDF_METADATA_CREATOR, creator ? creator : "");
+	cairo_pdf_surface_set_metadata(c->s.surface, CAIRO_PDF_METADATA_CREATE_DATE, date ? date : "");
 	return 0;
 }
 
@@ -219,7 +174,7 @@ static void set_colour(cairo_t *cr, plenum_color col)
 void plenum_canvas_text(plenum_canvas *c, double x, double y, double size, plenum_align align,
                         int bold, plenum_color col, const char *text)
 {
-	cairo_t *cr = c->cr;
+	cairo_t *cr = c->s.cr;
 	if (!cr || !text)
 		return;
 	cairo_save(cr);
@@ -239,7 +194,7 @@ void plenum_canvas_text(plenum_canvas *c, double x, double y, double size, plenu
 double plenum_canvas_paragraph(plenum_canvas *c, double x, double y, double width, double size,
                                plenum_color col, const char *text)
 {
-	cairo_t *cr = c->cr;
+	cairo_t *cr = c->s.cr;
 	double lead = 1.3 * size;
 	if (!cr || !text)
 		return y;
@@ -353,7 +308,7 @@ void plenum_axes_to_page(const plenum_axes *a, double x, double y, double *px, d
 
 void plenum_axes_begin(plenum_canvas *c, plenum_axes *a)
 {
-	cairo_t *cr = c->cr;
+	cairo_t *cr = c->s.cr;
 	if (!(a->x1 > a->x0)) {
 		a->x0 -= 0.5;
 		a->x1 = a->x0 + 1.0;
@@ -453,14 +408,14 @@ void plenum_axes_begin(plenum_canvas *c, plenum_axes *a)
 void plenum_axes_end(plenum_canvas *c, plenum_axes *a)
 {
 	(void)a;
-	if (c->cr)
-		cairo_restore(c->cr);
+	if (c->s.cr)
+		cairo_restore(c->s.cr);
 }
 
 void plenum_axes_line(plenum_canvas *c, const plenum_axes *a, const double *x, const double *y,
                       size_t n, plenum_color col, double width)
 {
-	cairo_t *cr = c->cr;
+	cairo_t *cr = c->s.cr;
 	if (!cr || n == 0)
 		return;
 	cairo_save(cr);
@@ -488,7 +443,7 @@ void plenum_axes_line(plenum_canvas *c, const plenum_axes *a, const double *x, c
 void plenum_axes_points(plenum_canvas *c, const plenum_axes *a, const double *x, const double *y,
                         size_t n, plenum_color col, double radius)
 {
-	cairo_t *cr = c->cr;
+	cairo_t *cr = c->s.cr;
 	if (!cr)
 		return;
 	cairo_save(cr);
@@ -508,7 +463,7 @@ void plenum_axes_points(plenum_canvas *c, const plenum_axes *a, const double *x,
 void plenum_axes_circle(plenum_canvas *c, const plenum_axes *a, double x, double y, double r,
                         plenum_color col, int filled, double width)
 {
-	cairo_t *cr = c->cr;
+	cairo_t *cr = c->s.cr;
 	if (!cr)
 		return;
 	double px, py;
@@ -543,7 +498,7 @@ void plenum_axes_text(plenum_canvas *c, const plenum_axes *a, double x, double y
 void plenum_axes_bars(plenum_canvas *c, const plenum_axes *a, double lo, double width,
                       const double *v, size_t n, plenum_color col)
 {
-	cairo_t *cr = c->cr;
+	cairo_t *cr = c->s.cr;
 	if (!cr)
 		return;
 	cairo_save(cr);
@@ -587,7 +542,7 @@ void plenum_axes_histogram(plenum_canvas *c, const plenum_axes *a, const plenum_
 void plenum_axes_legend(plenum_canvas *c, const plenum_axes *a, const plenum_legend_entry *e,
                         size_t n)
 {
-	cairo_t *cr = c->cr;
+	cairo_t *cr = c->s.cr;
 	if (!cr || n == 0)
 		return;
 	cairo_save(cr);

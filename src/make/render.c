@@ -66,22 +66,15 @@
 
 /* ---- enums ---- */
 
-static const char *const format_names[] = {"pdf", "svg", "png"};
-
 const char *plenum_template_format_to_string(plenum_template_format f)
 {
-	if ((unsigned)f > PLENUM_TEMPLATE_PNG)
-		return "unknown";
-	return format_names[f];
+	return plenum_surface_format_to_string(f);
 }
 
 int plenum_template_format_from_string(plenum_template_format *out, const char *s)
 {
-	for (int f = 0; f <= PLENUM_TEMPLATE_PNG; f++)
-		if (s && !strcasecmp(s, format_names[f])) {
-			*out = (plenum_template_format)f;
-			return 0;
-		}
+	if (plenum_surface_format_from_string(out, s) == 0)
+		return 0;
 	return plenum_error(PLENUM_EINPUT, "unknown template format '%s': use pdf, svg or png",
 	                    s ? s : "");
 }

@@ -1,6 +1,7 @@
 /* src/make/render_internal.h: between the template's layout (render.c) and its
- * output back ends (render_out.c): cairo surfaces for PDF, SVG and PNG and
- * the byte-level finishing cairo cannot do (private to the library). */
+ * output back ends (template_out.c): the PDF, SVG and PNG files made on the
+ * surfaces of draw/surface.c and the byte-level finishing cairo cannot do
+ * (private to the library). */
 #ifndef PLENUM_RENDER_INTERNAL_H
 #define PLENUM_RENDER_INTERNAL_H
 

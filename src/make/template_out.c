@@ -1,5 +1,6 @@
-/* src/draw/render_out.c: the template's back ends.  cairo draws the pages; this
- * file adds what cairo cannot write: the PDF Catalog's
+/* src/make/template_out.c: the template's back ends.  cairo draws the pages on
+ * the surfaces of draw/surface.c; this file adds what cairo cannot write: the
+ * PDF Catalog's
  * /ViewerPreferences << /PrintScaling /None >> as an incremental update
  * (ISO 32000-1, 7.5.6), an SVG root sized in mm with the design in its
  * <metadata>, and a PNG with a pHYs chunk through libpng. */
@@ -13,8 +14,9 @@
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include "util/c_locale.h"
-#include "make/render_internal.h"
 #include "util/xml_internal.h"
+#include "draw/surface_internal.h"
+#include "make/render_internal.h"
 
 #define PT_PER_M (72.0 / 0.0254)
 
@@ -25,45 +27,6 @@ void plenum_render_font_options(cairo_t *cr)
 	cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
 	cairo_set_font_options(cr, fo);
 	cairo_font_options_destroy(fo);
-}
-
-typedef struct {
-	plenum_buf *b;
-	int failed;
-} sink;
-
-static cairo_status_t sink_write(void *closure, const unsigned char *data, unsigned int len)
-{
-	sink *s = closure;
-	if (s->failed || plenum_buf_append(s->b, data, len) < 0) {
-		s->failed = 1;
-		return CAIRO_STATUS_WRITE_ERROR;
-	}
-	return CAIRO_STATUS_SUCCESS;
-}
-
-static int cairo_fail(const char *what, cairo_status_t st)
-{
-	if (st == CAIRO_STATUS_NO_MEMORY)
-		return plenum_error(PLENUM_ENOMEM, "out of memory drawing the %s", what);
-	return plenum_error(PLENUM_EIO, "cairo could not draw the %s: %s", what,
-	                    cairo_status_to_string(st));
-}
-
-/* Ends the drawing on *cr and writes the stream surface surf out into s:
- * 0, or the error of cairo's drawing, of its writing or of the sink. */
-static int finish_stream(cairo_t **cr, cairo_surface_t *surf, const sink *s, const char *what)
-{
-	cairo_status_t st = cairo_status(*cr);
-	if (st)
-		return cairo_fail(what, st);
-	cairo_destroy(*cr);
-	*cr = NULL;
-	cairo_surface_finish(surf);
-	if ((st = cairo_surface_status(surf)) || s->failed)
-		return s->failed ? plenum_error(PLENUM_ENOMEM, "out of memory writing the %s", what)
-		                 : cairo_fail(what, st);
-	return 0;
 }
 
 /* ---- PDF ---- */
@@ -229,46 +192,34 @@ done:
 int plenum_render_pdf(plenum_buf *out, size_t npages, const double *sizes,
                       const plenum_render_meta *meta, plenum_render_page_fn fn, void *payload)
 {
-	plenum_buf raw = PLENUM_BUF_INIT;
-	sink s = {&raw, 0};
+	plenum_surface_ s = PLENUM_SURFACE_INIT_;
 	size_t keep = out->len;
-	int rc = PLENUM_OK;
-	cairo_t *cr = NULL;
-	cairo_surface_t *surf = cairo_pdf_surface_create_for_stream(sink_write, &s,
-	                                                            sizes[0] * PT_PER_M,
-	                                                            sizes[1] * PT_PER_M);
-	cairo_status_t st = cairo_surface_status(surf);
-	if (st) {
-		rc = cairo_fail("PDF", st);
+	int rc = plenum_surface_open_(&s, PLENUM_SURFACE_PDF, sizes[0] * PT_PER_M, sizes[1] * PT_PER_M);
+	if (rc < 0)
 		goto done;
-	}
 	if (meta->title)
-		cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_TITLE, meta->title);
+		cairo_pdf_surface_set_metadata(s.surface, CAIRO_PDF_METADATA_TITLE, meta->title);
 	if (meta->creator)
-		cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_CREATOR, meta->creator);
+		cairo_pdf_surface_set_metadata(s.surface, CAIRO_PDF_METADATA_CREATOR, meta->creator);
 	/* Without a date cairo would take the clock's; a string it cannot parse
 	 * makes it write none. */
-	cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_CREATE_DATE,
+	cairo_pdf_surface_set_metadata(s.surface, CAIRO_PDF_METADATA_CREATE_DATE,
 	                               meta->iso_date ? meta->iso_date : "none");
-	cr = cairo_create(surf);
 	for (size_t p = 0; p < npages; p++) {
-		cairo_pdf_surface_set_size(surf, sizes[2 * p] * PT_PER_M, sizes[2 * p + 1] * PT_PER_M);
-		cairo_save(cr);
-		cairo_set_tolerance(cr, 0.005);
-		plenum_render_font_options(cr);
-		cairo_scale(cr, PT_PER_M, PT_PER_M);
-		fn(cr, p, payload);
-		cairo_restore(cr);
-		cairo_show_page(cr);
+		cairo_pdf_surface_set_size(s.surface, sizes[2 * p] * PT_PER_M, sizes[2 * p + 1] * PT_PER_M);
+		cairo_save(s.cr);
+		cairo_set_tolerance(s.cr, 0.005);
+		plenum_render_font_options(s.cr);
+		cairo_scale(s.cr, PT_PER_M, PT_PER_M);
+		fn(s.cr, p, payload);
+		cairo_restore(s.cr);
+		cairo_show_page(s.cr);
 	}
-	if ((rc = finish_stream(&cr, surf, &s, "PDF")) < 0)
+	if ((rc = plenum_surface_finish_(&s)) < 0)
 		goto done;
-	rc = plenum_render_pdf_finish(out, raw.data, raw.len, meta->pdf_date);
+	rc = plenum_render_pdf_finish(out, s.data.data, s.data.len, meta->pdf_date);
 done:
-	if (cr)
-		cairo_destroy(cr);
-	cairo_surface_destroy(surf);
-	plenum_buf_free(&raw);
+	plenum_surface_close_(&s);
 	if (rc < 0)
 		out->len = keep;
 	return rc;
@@ -334,32 +285,25 @@ static int copy_renumbered(plenum_buf *b, const char *p, const char *end)
 int plenum_render_svg(plenum_buf *out, double w, double h, const plenum_render_meta *meta,
                       plenum_render_page_fn fn, void *payload)
 {
-	plenum_buf raw = PLENUM_BUF_INIT;
-	sink s = {&raw, 0};
+	plenum_surface_ s = PLENUM_SURFACE_INIT_;
 	size_t keep = out->len;
-	int rc = PLENUM_OK;
-	cairo_t *cr = NULL;
 	/* cairo_svg_surface_set_document_unit changes only the unit written
 	 * after width and height, so the surface is made w x h in mm and the
 	 * pages are drawn in mm. */
-	cairo_surface_t *surf = cairo_svg_surface_create_for_stream(sink_write, &s, w * 1000.0,
-	                                                            h * 1000.0);
-	cairo_status_t st = cairo_surface_status(surf);
-	if (st) {
-		rc = cairo_fail("SVG", st);
+	int rc = plenum_surface_open_(&s, PLENUM_SURFACE_SVG, w * 1000.0, h * 1000.0);
+	if (rc < 0)
 		goto done;
-	}
-	cairo_svg_surface_restrict_to_version(surf, CAIRO_SVG_VERSION_1_1);
-	cairo_svg_surface_set_document_unit(surf, CAIRO_SVG_UNIT_MM);
-	cr = cairo_create(surf);
-	cairo_set_tolerance(cr, 0.001);
-	plenum_render_font_options(cr);
-	cairo_scale(cr, 1000.0, 1000.0);
-	fn(cr, 0, payload);
-	if ((rc = finish_stream(&cr, surf, &s, "SVG")) < 0)
+	cairo_svg_surface_restrict_to_version(s.surface, CAIRO_SVG_VERSION_1_1);
+	cairo_svg_surface_set_document_unit(s.surface, CAIRO_SVG_UNIT_MM);
+	cairo_set_tolerance(s.cr, 0.001);
+	plenum_render_font_options(s.cr);
+	cairo_scale(s.cr, 1000.0, 1000.0);
+	fn(s.cr, 0, payload);
+	if ((rc = plenum_surface_finish_(&s)) < 0)
 		goto done;
-	const char *end = raw.data + raw.len;
-	const char *root = find_in(raw.data, end, "<svg");
+	const plenum_buf *raw = &s.data;
+	const char *end = raw->data + raw->len;
+	const char *root = find_in(raw->data, end, "<svg");
 	const char *root_end = root ? memchr(root, '>', (size_t)(end - root)) : NULL;
 	if (!root_end) {
 		rc = plenum_error(PLENUM_EIO, "cairo wrote an SVG without a root element");
@@ -368,7 +312,7 @@ int plenum_render_svg(plenum_buf *out, double w, double h, const plenum_render_m
 	char wt[48], ht[48];
 	mm_text(wt, sizeof wt, w);
 	mm_text(ht, sizeof ht, h);
-	rc = plenum_buf_append(out, raw.data, (size_t)(root - raw.data));
+	rc = plenum_buf_append(out, raw->data, (size_t)(root - raw->data));
 	if (rc >= 0)
 		rc = plenum_buf_printf(out,
 		                       "<svg xmlns=\"http://www.w3.org/2000/svg\" "
@@ -414,10 +358,7 @@ int plenum_render_svg(plenum_buf *out, double w, double h, const plenum_render_m
 	if (rc >= 0)
 		rc = PLENUM_OK;
 done:
-	if (cr)
-		cairo_destroy(cr);
-	cairo_surface_destroy(surf);
-	plenum_buf_free(&raw);
+	plenum_surface_close_(&s);
 	if (rc < 0)
 		out->len = keep;
 	return rc;
@@ -489,14 +430,14 @@ int plenum_render_png(plenum_buf *out, double w, double h, double dpi,
 	png_structp png = NULL;
 	png_infop info = NULL;
 	unsigned char *volatile row = NULL;
-	cairo_surface_t *volatile img = NULL;
+	plenum_surface_ img = PLENUM_SURFACE_INIT_; /* one strip, drawn again and again */
 
 	png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &s, png_sink_error, png_sink_warning);
 	if (png)
 		info = png_create_info_struct(png);
 	row = malloc((size_t)width * 3);
-	img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, STRIP_ROWS);
-	if (!png || !info || !row || cairo_surface_status(img)) {
+	if (!png || !info || !row ||
+	    plenum_surface_open_(&img, PLENUM_SURFACE_PNG, width, STRIP_ROWS) < 0) {
 		rc = plenum_error(PLENUM_ENOMEM, "out of memory for a %d x %d PNG", width, height);
 		goto done;
 	}
@@ -530,9 +471,10 @@ int plenum_render_png(plenum_buf *out, double w, double h, double dpi,
 	png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
 	png_write_info(png, info);
 
-	int stride = cairo_image_surface_get_stride(img);
+	int stride = cairo_image_surface_get_stride(img.surface);
 	for (int y0 = 0; y0 < height; y0 += STRIP_ROWS) {
-		cairo_t *cr = cairo_create(img);
+		cairo_t *cr = img.cr;
+		cairo_save(cr);
 		cairo_set_source_rgb(cr, 1, 1, 1);
 		cairo_paint(cr);
 		cairo_set_tolerance(cr, 0.05);
@@ -540,14 +482,15 @@ int plenum_render_png(plenum_buf *out, double w, double h, double dpi,
 		cairo_translate(cr, 0, -(double)y0);
 		cairo_scale(cr, scale, scale);
 		fn(cr, 0, payload);
+		cairo_restore(cr);
+		cairo_new_path(cr);
 		cairo_status_t st = cairo_status(cr);
-		cairo_destroy(cr);
 		if (st) {
-			rc = cairo_fail("PNG", st);
+			rc = plenum_surface_error_("PNG", st);
 			goto done;
 		}
-		cairo_surface_flush(img);
-		const unsigned char *data = cairo_image_surface_get_data(img);
+		cairo_surface_flush(img.surface);
+		const unsigned char *data = cairo_image_surface_get_data(img.surface);
 		int rows = height - y0 < STRIP_ROWS ? height - y0 : STRIP_ROWS;
 		for (int r = 0; r < rows; r++) {
 			const uint32_t *px = (const uint32_t *)(const void *)(data + (size_t)r * (size_t)stride);
@@ -564,8 +507,7 @@ int plenum_render_png(plenum_buf *out, double w, double h, double dpi,
 done:
 	png_destroy_write_struct(&png, &info);
 	free(row);
-	if (img)
-		cairo_surface_destroy(img);
+	plenum_surface_close_(&img);
 	if (rc < 0)
 		out->len = keep;
 	return rc;
