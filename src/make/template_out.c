@@ -1,9 +1,9 @@
-/* src/make/template_out.c: the template's back ends.  cairo draws the pages on
- * the surfaces of draw/surface.c; this file adds what cairo cannot write: the
- * PDF Catalog's
- * /ViewerPreferences << /PrintScaling /None >> as an incremental update
- * (ISO 32000-1, 7.5.6), an SVG root sized in mm with the design in its
- * <metadata>, and a PNG with a pHYs chunk through libpng. */
+/* src/make/template_out.c: the template as a file: its formats and back ends.
+ * cairo draws the pages on the surfaces of draw/surface.c; this file adds
+ * what cairo cannot write: the PDF Catalog's /ViewerPreferences
+ * << /PrintScaling /None >> as an incremental update (ISO 32000-1, 7.5.6),
+ * an SVG root sized in mm with the design in its <metadata>, and a PNG with
+ * a pHYs chunk through libpng. */
 #include <math.h>
 #include <png.h>
 #include <setjmp.h>
@@ -16,11 +16,11 @@
 #include "util/c_locale.h"
 #include "util/xml_internal.h"
 #include "draw/surface_internal.h"
-#include "make/render_internal.h"
+#include "plenum/design_io.h"
+#include "plenum/output.h"
+#include "make/template_internal.h"
 
-#define PT_PER_M (72.0 / 0.0254)
-
-void plenum_render_font_options(cairo_t *cr)
+void plenum_template_font_options_(cairo_t *cr)
 {
 	cairo_font_options_t *fo = cairo_font_options_create();
 	cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
@@ -28,6 +28,44 @@ void plenum_render_font_options(cairo_t *cr)
 	cairo_set_font_options(cr, fo);
 	cairo_font_options_destroy(fo);
 }
+
+/* ---- formats ---- */
+
+const char *plenum_template_format_to_string(plenum_template_format f)
+{
+	return plenum_surface_format_to_string(f);
+}
+
+int plenum_template_format_from_string(plenum_template_format *out, const char *s)
+{
+	if (plenum_surface_format_from_string(out, s) == 0)
+		return 0;
+	return plenum_error(PLENUM_EINPUT, "unknown template format '%s': use pdf, svg or png",
+	                    s ? s : "");
+}
+
+int plenum_template_format_from_path(plenum_template_format *out, const char *path)
+{
+	char ext[16];
+	plenum_path_extension(path, ext, sizeof ext);
+	if (plenum_template_format_from_string(out, ext) < 0)
+		return plenum_error(PLENUM_EINPUT, "cannot tell the format of '%s': name it .pdf, .svg or .png",
+		                    path);
+	return 0;
+}
+
+/* Draws page `page` on cr, whose user space is page metres, y down, with
+ * the page's top-left corner at the origin. */
+typedef void (*page_fn)(cairo_t *cr, size_t page, void *payload);
+
+typedef struct {
+	const char *title;    /* PDF /Title, SVG <title>, PNG tEXt Title */
+	const char *creator;  /* PDF /Creator, PNG Software */
+	const char *iso_date; /* ISO 8601 date for cairo's CreationDate, or NULL for none */
+	const char *pdf_date; /* the same as a PDF date string "D:...", or NULL */
+	const char *design_xml; /* SVG: the design, embedded in <metadata> */
+	size_t design_xml_len;
+} file_meta;
 
 /* ---- PDF ---- */
 
@@ -92,7 +130,8 @@ static int find_object_dict(const char *pdf, size_t len, long num, const char **
 	return 0;
 }
 
-int plenum_render_pdf_finish(plenum_buf *out, const char *pdf, size_t len, const char *pdf_date)
+int plenum_template_pdf_finish_(plenum_buf *out, const char *pdf, size_t len,
+                                const char *pdf_date)
 {
 	plenum_buf b = PLENUM_BUF_INIT;
 	int rc = PLENUM_OK;
@@ -189,8 +228,10 @@ done:
 	return rc;
 }
 
-int plenum_render_pdf(plenum_buf *out, size_t npages, const double *sizes,
-                      const plenum_render_meta *meta, plenum_render_page_fn fn, void *payload)
+/* PDF pages of the given sizes (m), then the incremental update of
+ * plenum_template_pdf_finish_. */
+static int pdf_file(plenum_buf *out, size_t npages, const double *sizes, const file_meta *meta,
+                    page_fn fn, void *payload)
 {
 	plenum_surface_ s = PLENUM_SURFACE_INIT_;
 	size_t keep = out->len;
@@ -209,7 +250,7 @@ int plenum_render_pdf(plenum_buf *out, size_t npages, const double *sizes,
 		cairo_pdf_surface_set_size(s.surface, sizes[2 * p] * PT_PER_M, sizes[2 * p + 1] * PT_PER_M);
 		cairo_save(s.cr);
 		cairo_set_tolerance(s.cr, 0.005);
-		plenum_render_font_options(s.cr);
+		plenum_template_font_options_(s.cr);
 		cairo_scale(s.cr, PT_PER_M, PT_PER_M);
 		fn(s.cr, p, payload);
 		cairo_restore(s.cr);
@@ -217,7 +258,7 @@ int plenum_render_pdf(plenum_buf *out, size_t npages, const double *sizes,
 	}
 	if ((rc = plenum_surface_finish_(&s)) < 0)
 		goto done;
-	rc = plenum_render_pdf_finish(out, s.data.data, s.data.len, meta->pdf_date);
+	rc = plenum_template_pdf_finish_(out, s.data.data, s.data.len, meta->pdf_date);
 done:
 	plenum_surface_close_(&s);
 	if (rc < 0)
@@ -282,8 +323,10 @@ static int copy_renumbered(plenum_buf *b, const char *p, const char *end)
 	return rc;
 }
 
-int plenum_render_svg(plenum_buf *out, double w, double h, const plenum_render_meta *meta,
-                      plenum_render_page_fn fn, void *payload)
+/* One SVG page w x h (m): width, height and viewBox in mm, text as outlines,
+ * the design in <metadata>. */
+static int svg_file(plenum_buf *out, double w, double h, const file_meta *meta, page_fn fn,
+                    void *payload)
 {
 	plenum_surface_ s = PLENUM_SURFACE_INIT_;
 	size_t keep = out->len;
@@ -296,7 +339,7 @@ int plenum_render_svg(plenum_buf *out, double w, double h, const plenum_render_m
 	cairo_svg_surface_restrict_to_version(s.surface, CAIRO_SVG_VERSION_1_1);
 	cairo_svg_surface_set_document_unit(s.surface, CAIRO_SVG_UNIT_MM);
 	cairo_set_tolerance(s.cr, 0.001);
-	plenum_render_font_options(s.cr);
+	plenum_template_font_options_(s.cr);
 	cairo_scale(s.cr, 1000.0, 1000.0);
 	fn(s.cr, 0, payload);
 	if ((rc = plenum_surface_finish_(&s)) < 0)
@@ -412,8 +455,10 @@ static int is_ascii(const char *s)
 	return 1;
 }
 
-int plenum_render_png(plenum_buf *out, double w, double h, double dpi,
-                      const plenum_render_meta *meta, plenum_render_page_fn fn, void *payload)
+/* One PNG page w x h (m) at dpi, RGB, with pHYs, drawn in strips so that
+ * memory stays small at any size. */
+static int png_file(plenum_buf *out, double w, double h, double dpi, const file_meta *meta,
+                    page_fn fn, void *payload)
 {
 	double scale = dpi / 0.0254; /* pixels per metre */
 	double fw = floor(w * scale + 0.5), fh = floor(h * scale + 0.5);
@@ -478,7 +523,7 @@ int plenum_render_png(plenum_buf *out, double w, double h, double dpi,
 		cairo_set_source_rgb(cr, 1, 1, 1);
 		cairo_paint(cr);
 		cairo_set_tolerance(cr, 0.05);
-		plenum_render_font_options(cr);
+		plenum_template_font_options_(cr);
 		cairo_translate(cr, 0, -(double)y0);
 		cairo_scale(cr, scale, scale);
 		fn(cr, 0, payload);
@@ -510,5 +555,65 @@ done:
 	plenum_surface_close_(&img);
 	if (rc < 0)
 		out->len = keep;
+	return rc;
+}
+
+/* ---- the template as a file ---- */
+
+int plenum_template_render(plenum_buf *out, const plenum_design *d,
+                           const plenum_template_options *opts)
+{
+	layout L;
+	plenum_buf xml = PLENUM_BUF_INIT;
+	double *sizes = NULL;
+	char title[PLENUM_NAME_MAX + 40];
+	int rc = plenum_template_layout_(&L, d, opts);
+	if (rc < 0)
+		goto done;
+	fmt(title, sizeof title, "%s: drilling template", d->name[0] ? d->name : "design");
+	file_meta meta = {title, "plenum " PLENUM_VERSION, L.iso_date[0] ? L.iso_date : NULL,
+	                  L.pdf_date[0] ? L.pdf_date : NULL, NULL, 0};
+	switch (L.o.format) {
+	case PLENUM_TEMPLATE_PDF:
+		sizes = malloc(2 * L.plan.npages * sizeof *sizes);
+		if (!sizes) {
+			rc = oom();
+			goto done;
+		}
+		for (size_t k = 0; k < L.plan.npages; k++) {
+			sizes[2 * k] = L.plan.pages[k].width;
+			sizes[2 * k + 1] = L.plan.pages[k].height;
+		}
+		rc = pdf_file(out, L.plan.npages, sizes, &meta, plenum_template_draw_page_, &L);
+		break;
+	case PLENUM_TEMPLATE_SVG:
+		if ((rc = plenum_design_write_xml(d, &xml)) < 0)
+			goto done;
+		meta.design_xml = xml.data;
+		meta.design_xml_len = xml.len;
+		L.text_paths = 1;
+		rc = svg_file(out, L.plan.pages[0].width, L.plan.pages[0].height, &meta,
+		              plenum_template_draw_page_, &L);
+		break;
+	case PLENUM_TEMPLATE_PNG:
+		rc = png_file(out, L.plan.pages[0].width, L.plan.pages[0].height, L.o.dpi, &meta,
+		              plenum_template_draw_page_, &L);
+		break;
+	}
+done:
+	free(sizes);
+	plenum_buf_free(&xml);
+	plenum_template_layout_free_(&L);
+	return rc < 0 ? rc : 0;
+}
+
+int plenum_template_write(const char *path, const plenum_design *d,
+                          const plenum_template_options *opts)
+{
+	plenum_buf b = PLENUM_BUF_INIT;
+	int rc = plenum_template_render(&b, d, opts);
+	if (rc >= 0)
+		rc = plenum_write_file_atomic(path, b.data, b.len);
+	plenum_buf_free(&b);
 	return rc;
 }

@@ -8,7 +8,7 @@
 #include <png.h>
 #include "harness.h"
 #include "plenum.h"
-#include "make/render_internal.h"
+#include "make/template_internal.h"
 
 #define MM 1e-3
 #define IN 0.0254
@@ -526,16 +526,16 @@ static void test_pdf(void)
 	plenum_design_free(&d);
 
 	/* what cairo cannot be trusted to give: a trailer, and no clock date */
-	CHECK(plenum_render_pdf_finish(&a, "%PDF-1.5\nnothing\n", 17, NULL) < 0);
+	CHECK(plenum_template_pdf_finish_(&a, "%PDF-1.5\nnothing\n", 17, NULL) < 0);
 	const char *fake = "%PDF-1.5\n1 0 obj\n<< /Type /Pages >>\nendobj\n"
 	                   "2 0 obj\n<< /Type /Catalog\n   /Pages 1 0 R\n>>\nendobj\n"
 	                   "3 0 obj\n<< /CreationDate (D:20990101) >>\nendobj\n"
 	                   "xref\n0 4\ntrailer\n<< /Size 4\n   /Root 2 0 R\n   /Info 3 0 R\n>>\n"
 	                   "startxref\n111\n%%EOF\n";
-	CHECK(plenum_render_pdf_finish(&a, fake, strlen(fake), NULL) < 0);
+	CHECK(plenum_template_pdf_finish_(&a, fake, strlen(fake), NULL) < 0);
 	CHECK_CONTAINS(plenum_error_message(), "creation date");
 	CHECK_EQ_INT(a.len, 0);
-	CHECK_EQ_INT(plenum_render_pdf_finish(&a, fake, strlen(fake), "D:20240102"), 0);
+	CHECK_EQ_INT(plenum_template_pdf_finish_(&a, fake, strlen(fake), "D:20240102"), 0);
 	CHECK(find_mem(a.data, a.len, "/CreationDate (D:20240102)") != NULL);
 	CHECK(find_mem(a.data, a.len, "/Prev 111") != NULL);
 	plenum_buf_free(&a);
