@@ -22,7 +22,6 @@
 
 #include <stddef.h>
 #include "common.h"
-#include "metrics.h"
 #include "surface.h"
 
 #ifdef __cplusplus
@@ -130,9 +129,15 @@ void plenum_axes_text(plenum_canvas *c, const plenum_axes *a, double x, double y
 /* n bars from lo, each width wide, of heights v. */
 void plenum_axes_bars(plenum_canvas *c, const plenum_axes *a, double lo, double width,
                       const double *v, size_t n, plenum_color col);
-/* A histogram's bars and, when fit is set, its normal fit as a line. */
-void plenum_axes_histogram(plenum_canvas *c, const plenum_axes *a, const plenum_histogram *h,
-                           plenum_color col, int fit, plenum_color fitcol);
+/* A curve to draw: its value at x; payload last. */
+typedef double (*plenum_plot_curve)(double x, const void *payload);
+/* A histogram: n bars from lo, each width wide, of heights counts, and when
+ * fit is not NULL the curve fit(x, payload) over [lo, hi] as a line (a
+ * fitted density, as a count per bar; for metrics.h's histograms,
+ * plenum_histogram_normal). */
+void plenum_axes_histogram(plenum_canvas *c, const plenum_axes *a, double lo, double hi,
+                           double width, const size_t *counts, size_t n, plenum_color col,
+                           plenum_plot_curve fit, const void *payload, plenum_color fitcol);
 
 typedef struct {
 	const char *label;

@@ -516,25 +516,26 @@ void plenum_axes_bars(plenum_canvas *c, const plenum_axes *a, double lo, double 
 	cairo_restore(cr);
 }
 
-void plenum_axes_histogram(plenum_canvas *c, const plenum_axes *a, const plenum_histogram *h,
-                           plenum_color col, int fit, plenum_color fitcol)
+void plenum_axes_histogram(plenum_canvas *c, const plenum_axes *a, double lo, double hi,
+                           double width, const size_t *counts, size_t n, plenum_color col,
+                           plenum_plot_curve fit, const void *payload, plenum_color fitcol)
 {
-	if (h->bins == 0)
+	if (n == 0)
 		return;
-	double *v = malloc(h->bins * sizeof *v);
+	double *v = malloc(n * sizeof *v);
 	if (!v)
 		return;
-	for (size_t i = 0; i < h->bins; i++)
-		v[i] = (double)h->counts[i];
-	plenum_axes_bars(c, a, h->lo, h->width, v, h->bins, col);
+	for (size_t i = 0; i < n; i++)
+		v[i] = (double)counts[i];
+	plenum_axes_bars(c, a, lo, width, v, n, col);
 	free(v);
-	if (!fit || !(h->sd > 0.0))
+	if (!fit)
 		return;
 	enum { N = 200 };
 	double x[N], y[N];
 	for (int i = 0; i < N; i++) {
-		x[i] = h->lo + (h->hi - h->lo) * i / (N - 1);
-		y[i] = plenum_histogram_normal(h, x[i]);
+		x[i] = lo + (hi - lo) * i / (N - 1);
+		y[i] = fit(x[i], payload);
 	}
 	plenum_axes_line(c, a, x, y, N, fitcol, 1.2);
 }

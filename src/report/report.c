@@ -1458,6 +1458,12 @@ static const char *fit_label(pdf *p, const plenum_axes *a, char *buf, size_t n,
 	return buf;
 }
 
+/* The curve plenum_axes_histogram draws over a histogram: its normal fit. */
+static double normal_fit(double x, const void *h)
+{
+	return plenum_histogram_normal(h, x);
+}
+
 /* A histogram with its normal fit and a legend. */
 static void draw_histogram(pdf *p, plenum_axes *a, const plenum_histogram *h, const char *what,
                            const char *unit, double scale)
@@ -1466,7 +1472,9 @@ static void draw_histogram(pdf *p, plenum_axes *a, const plenum_histogram *h, co
 	a->xscale = scale;
 	histogram_range(a, h);
 	plenum_axes_begin(p->c, a);
-	plenum_axes_histogram(p->c, a, h, (plenum_color){0.55, 0.65, 0.9, 1.0}, 1, PLENUM_RED);
+	plenum_axes_histogram(p->c, a, h->lo, h->hi, h->width, h->counts, h->bins,
+	                      (plenum_color){0.55, 0.65, 0.9, 1.0}, h->sd > 0.0 ? normal_fit : NULL, h,
+	                      PLENUM_RED);
 	plenum_legend_entry le[2] = {
 		{fmt(l1, sizeof l1, "%s (n = %zu)", what, h->total), (plenum_color){0.55, 0.65, 0.9, 1.0},
 		 2},
