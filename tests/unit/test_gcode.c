@@ -605,7 +605,8 @@ static void TEST_split_programs(void)
 }
 
 /* The template numbers its holes by plenum_order_holes from the
- * sheet centre (src/make/render.c); every program drills in that order. */
+ * sheet centre (src/make/template_layout.c); every program drills in that
+ * order. */
 static void TEST_order_independent_of_origin(void)
 {
 	plenum_design d;
