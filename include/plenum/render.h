@@ -131,8 +131,9 @@ int plenum_template_plan_make(plenum_template_plan *out, const plenum_design *d,
 void plenum_template_plan_free(plenum_template_plan *p);
 
 /* The number the template prints beside each hole (number[i] for d's hole
- * i, from 1): its place in the drilling order.  Every file that numbers
- * holes (the template, `plenum export`) takes the numbers from here. */
+ * i, from 1): its place in the drilling order (plenum_order_holes, order.h).
+ * Every file that numbers holes (the template, `plenum export`) takes the
+ * numbers from here. */
 int plenum_template_hole_numbers(int *number, const plenum_design *d);
 
 /* Appends the template's bytes in opts->format to out (opts NULL: the
