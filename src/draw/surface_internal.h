@@ -19,7 +19,7 @@ typedef struct {
 	plenum_surface_format format;
 	cairo_surface_t *surface; /* a PDF or SVG stream into data, or an RGB24 image */
 	cairo_t *cr;              /* the context to draw with; NULL once finished */
-	plenum_buf data;          /* the file's bytes: as cairo writes them (PDF, SVG), or at finish (PNG) */
+	plenum_buf data;          /* the file: as cairo writes it (PDF, SVG), or at finish (PNG) */
 	int failed;               /* a write into data ran out of memory */
 } plenum_surface_;
 #define PLENUM_SURFACE_INIT_                                                       \
@@ -27,8 +27,9 @@ typedef struct {
 	 .failed = 0}
 
 /* Opens a surface of width x height, points for PDF and SVG (cairo's user
- * unit), pixels (rounded up) for PNG, and a context on it.  Whatever
- * happens, s is closed with plenum_surface_close_. */
+ * unit), pixels (rounded up) for PNG, and a context on it.  cairo writes
+ * through a pointer to s, so s stays where it is until closed; whatever
+ * happens, it is closed with plenum_surface_close_. */
 int plenum_surface_open_(plenum_surface_ *s, plenum_surface_format f, double width, double height);
 /* Ends the drawing: checks the context and frees it, finishes the surface
  * and, for PNG, encodes the image with cairo.  The file is then in s->data.
