@@ -22,13 +22,18 @@
 
 #include <stddef.h>
 #include "common.h"
-#include "metrics.h"
+#include "surface.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-typedef enum { PLENUM_PLOT_PNG, PLENUM_PLOT_SVG, PLENUM_PLOT_PDF } plenum_plot_format;
+/* A canvas's format: the one enum of surface.h, under the plot's names. */
+typedef plenum_surface_format plenum_plot_format;
+#define PLENUM_PLOT_PNG PLENUM_SURFACE_PNG
+#define PLENUM_PLOT_SVG PLENUM_SURFACE_SVG
+#define PLENUM_PLOT_PDF PLENUM_SURFACE_PDF
+/* The names in lower case: "png", "svg", "pdf". */
 const char *plenum_plot_format_to_string(plenum_plot_format f);
 int plenum_plot_format_from_string(plenum_plot_format *out, const char *s);
 
@@ -124,9 +129,15 @@ void plenum_axes_text(plenum_canvas *c, const plenum_axes *a, double x, double y
 /* n bars from lo, each width wide, of heights v. */
 void plenum_axes_bars(plenum_canvas *c, const plenum_axes *a, double lo, double width,
                       const double *v, size_t n, plenum_color col);
-/* A histogram's bars and, when fit is set, its normal fit as a line. */
-void plenum_axes_histogram(plenum_canvas *c, const plenum_axes *a, const plenum_histogram *h,
-                           plenum_color col, int fit, plenum_color fitcol);
+/* A curve to draw: its value at x; payload last. */
+typedef double (*plenum_plot_curve)(double x, const void *payload);
+/* A histogram: n bars from lo, each width wide, of heights counts, and when
+ * fit is not NULL the curve fit(x, payload) over [lo, hi] as a line (a
+ * fitted density, as a count per bar; for metrics.h's histograms,
+ * plenum_histogram_normal). */
+void plenum_axes_histogram(plenum_canvas *c, const plenum_axes *a, double lo, double hi,
+                           double width, const size_t *counts, size_t n, plenum_color col,
+                           plenum_plot_curve fit, const void *payload, plenum_color fitcol);
 
 typedef struct {
 	const char *label;

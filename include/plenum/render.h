@@ -20,35 +20,21 @@
 #include <stdint.h>
 #include "common.h"
 #include "design.h"
+#include "paper.h"
+#include "surface.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* Paper sizes (portrait).  PLENUM_PAPER_CUSTOM is a size typed as WxH. */
-typedef enum {
-	PLENUM_PAPER_LETTER,  /* "letter": 8.5 x 11 in */
-	PLENUM_PAPER_A4,      /* "a4": 210 x 297 mm */
-	PLENUM_PAPER_A3,      /* "a3": 297 x 420 mm */
-	PLENUM_PAPER_TABLOID, /* "tabloid": 11 x 17 in */
-	PLENUM_PAPER_LEGAL,   /* "legal": 8.5 x 14 in */
-	PLENUM_PAPER_CUSTOM   /* "custom": width and height given */
-} plenum_paper;
-const char *plenum_paper_to_string(plenum_paper p);
-/* Accepts the names above in any case (not "custom"). */
-int plenum_paper_from_string(plenum_paper *out, const char *s);
-/* Portrait size of a named paper, m.  Returns 0 or PLENUM_EINPUT (custom). */
-int plenum_paper_size(plenum_paper p, double *width, double *height);
-/* Parses a --paper value: a name, or WxH with units ("210mmx297mm",
- * "8.5x11in": a unit on the height alone applies to both).  A custom size
- * must lie between 140 mm and 5 m on each side. */
-int plenum_paper_parse(plenum_paper *paper, double *width, double *height, const char *text);
-
-typedef enum {
-	PLENUM_TEMPLATE_PDF, /* "pdf": pages at the paper size, tiled if needed */
-	PLENUM_TEMPLATE_SVG, /* "svg": one page, sizes in mm, the design inside */
-	PLENUM_TEMPLATE_PNG  /* "png": one page at options.dpi, with a pHYs chunk */
-} plenum_template_format;
+/* A template's format: the one enum of surface.h, under the template's
+ * names.  "pdf": pages at the paper size, tiled if needed; "svg": one page,
+ * sizes in mm, the design inside; "png": one page at options.dpi, with a
+ * pHYs chunk.  The names are taken in any case. */
+typedef plenum_surface_format plenum_template_format;
+#define PLENUM_TEMPLATE_PDF PLENUM_SURFACE_PDF
+#define PLENUM_TEMPLATE_SVG PLENUM_SURFACE_SVG
+#define PLENUM_TEMPLATE_PNG PLENUM_SURFACE_PNG
 const char *plenum_template_format_to_string(plenum_template_format f);
 int plenum_template_format_from_string(plenum_template_format *out, const char *s);
 /* The format named by path's extension; returns 0 or PLENUM_EINPUT. */
@@ -145,8 +131,9 @@ int plenum_template_plan_make(plenum_template_plan *out, const plenum_design *d,
 void plenum_template_plan_free(plenum_template_plan *p);
 
 /* The number the template prints beside each hole (number[i] for d's hole
- * i, from 1): its place in the drilling order.  Every file that numbers
- * holes (the template, `plenum export`) takes the numbers from here. */
+ * i, from 1): its place in the drilling order (plenum_order_holes, order.h).
+ * Every file that numbers holes (the template, `plenum export`) takes the
+ * numbers from here. */
 int plenum_template_hole_numbers(int *number, const plenum_design *d);
 
 /* Appends the template's bytes in opts->format to out (opts NULL: the

@@ -1,8 +1,9 @@
-/* src/draw/render_out.c: the template's back ends.  cairo draws the pages; this
- * file adds what cairo cannot write: the PDF Catalog's
- * /ViewerPreferences << /PrintScaling /None >> as an incremental update
- * (ISO 32000-1, 7.5.6), an SVG root sized in mm with the design in its
- * <metadata>, and a PNG with a pHYs chunk through libpng. */
+/* src/make/template_out.c: the template as a file: its formats and back ends.
+ * cairo draws the pages on the surfaces of draw/surface.c; this file adds
+ * what cairo cannot write: the PDF Catalog's /ViewerPreferences
+ * << /PrintScaling /None >> as an incremental update (ISO 32000-1, 7.5.6),
+ * an SVG root sized in mm with the design in its <metadata>, and a PNG with
+ * a pHYs chunk through libpng. */
 #include <math.h>
 #include <png.h>
 #include <setjmp.h>
@@ -13,12 +14,13 @@
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include "util/c_locale.h"
-#include "make/render_internal.h"
 #include "util/xml_internal.h"
+#include "draw/surface_internal.h"
+#include "plenum/design_io.h"
+#include "plenum/output.h"
+#include "make/template_internal.h"
 
-#define PT_PER_M (72.0 / 0.0254)
-
-void plenum_render_font_options(cairo_t *cr)
+void plenum_template_font_options_(cairo_t *cr)
 {
 	cairo_font_options_t *fo = cairo_font_options_create();
 	cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
@@ -27,44 +29,43 @@ void plenum_render_font_options(cairo_t *cr)
 	cairo_font_options_destroy(fo);
 }
 
-typedef struct {
-	plenum_buf *b;
-	int failed;
-} sink;
+/* ---- formats ---- */
 
-static cairo_status_t sink_write(void *closure, const unsigned char *data, unsigned int len)
+const char *plenum_template_format_to_string(plenum_template_format f)
 {
-	sink *s = closure;
-	if (s->failed || plenum_buf_append(s->b, data, len) < 0) {
-		s->failed = 1;
-		return CAIRO_STATUS_WRITE_ERROR;
-	}
-	return CAIRO_STATUS_SUCCESS;
+	return plenum_surface_format_to_string(f);
 }
 
-static int cairo_fail(const char *what, cairo_status_t st)
+int plenum_template_format_from_string(plenum_template_format *out, const char *s)
 {
-	if (st == CAIRO_STATUS_NO_MEMORY)
-		return plenum_error(PLENUM_ENOMEM, "out of memory drawing the %s", what);
-	return plenum_error(PLENUM_EIO, "cairo could not draw the %s: %s", what,
-	                    cairo_status_to_string(st));
+	if (plenum_surface_format_from_string(out, s) == 0)
+		return 0;
+	return plenum_error(PLENUM_EINPUT, "unknown template format '%s': use pdf, svg or png",
+	                    s ? s : "");
 }
 
-/* Ends the drawing on *cr and writes the stream surface surf out into s:
- * 0, or the error of cairo's drawing, of its writing or of the sink. */
-static int finish_stream(cairo_t **cr, cairo_surface_t *surf, const sink *s, const char *what)
+int plenum_template_format_from_path(plenum_template_format *out, const char *path)
 {
-	cairo_status_t st = cairo_status(*cr);
-	if (st)
-		return cairo_fail(what, st);
-	cairo_destroy(*cr);
-	*cr = NULL;
-	cairo_surface_finish(surf);
-	if ((st = cairo_surface_status(surf)) || s->failed)
-		return s->failed ? plenum_error(PLENUM_ENOMEM, "out of memory writing the %s", what)
-		                 : cairo_fail(what, st);
+	char ext[16];
+	plenum_path_extension(path, ext, sizeof ext);
+	if (plenum_template_format_from_string(out, ext) < 0)
+		return plenum_error(PLENUM_EINPUT, "cannot tell the format of '%s': name it .pdf, .svg or .png",
+		                    path);
 	return 0;
 }
+
+/* Draws page `page` on cr, whose user space is page metres, y down, with
+ * the page's top-left corner at the origin. */
+typedef void (*page_fn)(cairo_t *cr, size_t page, void *payload);
+
+typedef struct {
+	const char *title;    /* PDF /Title, SVG <title>, PNG tEXt Title */
+	const char *creator;  /* PDF /Creator, PNG Software */
+	const char *iso_date; /* ISO 8601 date for cairo's CreationDate, or NULL for none */
+	const char *pdf_date; /* the same as a PDF date string "D:...", or NULL */
+	const char *design_xml; /* SVG: the design, embedded in <metadata> */
+	size_t design_xml_len;
+} file_meta;
 
 /* ---- PDF ---- */
 
@@ -129,7 +130,8 @@ static int find_object_dict(const char *pdf, size_t len, long num, const char **
 	return 0;
 }
 
-int plenum_render_pdf_finish(plenum_buf *out, const char *pdf, size_t len, const char *pdf_date)
+int plenum_template_pdf_finish_(plenum_buf *out, const char *pdf, size_t len,
+                                const char *pdf_date)
 {
 	plenum_buf b = PLENUM_BUF_INIT;
 	int rc = PLENUM_OK;
@@ -226,49 +228,39 @@ done:
 	return rc;
 }
 
-int plenum_render_pdf(plenum_buf *out, size_t npages, const double *sizes,
-                      const plenum_render_meta *meta, plenum_render_page_fn fn, void *payload)
+/* PDF pages of the given sizes (m), then the incremental update of
+ * plenum_template_pdf_finish_. */
+static int pdf_file(plenum_buf *out, size_t npages, const double *sizes, const file_meta *meta,
+                    page_fn fn, void *payload)
 {
-	plenum_buf raw = PLENUM_BUF_INIT;
-	sink s = {&raw, 0};
+	plenum_surface_ s = PLENUM_SURFACE_INIT_;
 	size_t keep = out->len;
-	int rc = PLENUM_OK;
-	cairo_t *cr = NULL;
-	cairo_surface_t *surf = cairo_pdf_surface_create_for_stream(sink_write, &s,
-	                                                            sizes[0] * PT_PER_M,
-	                                                            sizes[1] * PT_PER_M);
-	cairo_status_t st = cairo_surface_status(surf);
-	if (st) {
-		rc = cairo_fail("PDF", st);
+	int rc = plenum_surface_open_(&s, PLENUM_SURFACE_PDF, sizes[0] * PT_PER_M, sizes[1] * PT_PER_M);
+	if (rc < 0)
 		goto done;
-	}
 	if (meta->title)
-		cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_TITLE, meta->title);
+		cairo_pdf_surface_set_metadata(s.surface, CAIRO_PDF_METADATA_TITLE, meta->title);
 	if (meta->creator)
-		cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_CREATOR, meta->creator);
+		cairo_pdf_surface_set_metadata(s.surface, CAIRO_PDF_METADATA_CREATOR, meta->creator);
 	/* Without a date cairo would take the clock's; a string it cannot parse
 	 * makes it write none. */
-	cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_CREATE_DATE,
+	cairo_pdf_surface_set_metadata(s.surface, CAIRO_PDF_METADATA_CREATE_DATE,
 	                               meta->iso_date ? meta->iso_date : "none");
-	cr = cairo_create(surf);
 	for (size_t p = 0; p < npages; p++) {
-		cairo_pdf_surface_set_size(surf, sizes[2 * p] * PT_PER_M, sizes[2 * p + 1] * PT_PER_M);
-		cairo_save(cr);
-		cairo_set_tolerance(cr, 0.005);
-		plenum_render_font_options(cr);
-		cairo_scale(cr, PT_PER_M, PT_PER_M);
-		fn(cr, p, payload);
-		cairo_restore(cr);
-		cairo_show_page(cr);
+		cairo_pdf_surface_set_size(s.surface, sizes[2 * p] * PT_PER_M, sizes[2 * p + 1] * PT_PER_M);
+		cairo_save(s.cr);
+		cairo_set_tolerance(s.cr, 0.005);
+		plenum_template_font_options_(s.cr);
+		cairo_scale(s.cr, PT_PER_M, PT_PER_M);
+		fn(s.cr, p, payload);
+		cairo_restore(s.cr);
+		cairo_show_page(s.cr);
 	}
-	if ((rc = finish_stream(&cr, surf, &s, "PDF")) < 0)
+	if ((rc = plenum_surface_finish_(&s)) < 0)
 		goto done;
-	rc = plenum_render_pdf_finish(out, raw.data, raw.len, meta->pdf_date);
+	rc = plenum_template_pdf_finish_(out, s.data.data, s.data.len, meta->pdf_date);
 done:
-	if (cr)
-		cairo_destroy(cr);
-	cairo_surface_destroy(surf);
-	plenum_buf_free(&raw);
+	plenum_surface_close_(&s);
 	if (rc < 0)
 		out->len = keep;
 	return rc;
@@ -331,35 +323,30 @@ static int copy_renumbered(plenum_buf *b, const char *p, const char *end)
 	return rc;
 }
 
-int plenum_render_svg(plenum_buf *out, double w, double h, const plenum_render_meta *meta,
-                      plenum_render_page_fn fn, void *payload)
+/* One SVG page w x h (m): width, height and viewBox in mm, text as outlines,
+ * the design in <metadata>. */
+static int svg_file(plenum_buf *out, double w, double h, const file_meta *meta, page_fn fn,
+                    void *payload)
 {
-	plenum_buf raw = PLENUM_BUF_INIT;
-	sink s = {&raw, 0};
+	plenum_surface_ s = PLENUM_SURFACE_INIT_;
 	size_t keep = out->len;
-	int rc = PLENUM_OK;
-	cairo_t *cr = NULL;
 	/* cairo_svg_surface_set_document_unit changes only the unit written
 	 * after width and height, so the surface is made w x h in mm and the
 	 * pages are drawn in mm. */
-	cairo_surface_t *surf = cairo_svg_surface_create_for_stream(sink_write, &s, w * 1000.0,
-	                                                            h * 1000.0);
-	cairo_status_t st = cairo_surface_status(surf);
-	if (st) {
-		rc = cairo_fail("SVG", st);
+	int rc = plenum_surface_open_(&s, PLENUM_SURFACE_SVG, w * 1000.0, h * 1000.0);
+	if (rc < 0)
 		goto done;
-	}
-	cairo_svg_surface_restrict_to_version(surf, CAIRO_SVG_VERSION_1_1);
-	cairo_svg_surface_set_document_unit(surf, CAIRO_SVG_UNIT_MM);
-	cr = cairo_create(surf);
-	cairo_set_tolerance(cr, 0.001);
-	plenum_render_font_options(cr);
-	cairo_scale(cr, 1000.0, 1000.0);
-	fn(cr, 0, payload);
-	if ((rc = finish_stream(&cr, surf, &s, "SVG")) < 0)
+	cairo_svg_surface_restrict_to_version(s.surface, CAIRO_SVG_VERSION_1_1);
+	cairo_svg_surface_set_document_unit(s.surface, CAIRO_SVG_UNIT_MM);
+	cairo_set_tolerance(s.cr, 0.001);
+	plenum_template_font_options_(s.cr);
+	cairo_scale(s.cr, 1000.0, 1000.0);
+	fn(s.cr, 0, payload);
+	if ((rc = plenum_surface_finish_(&s)) < 0)
 		goto done;
-	const char *end = raw.data + raw.len;
-	const char *root = find_in(raw.data, end, "<svg");
+	const plenum_buf *raw = &s.data;
+	const char *end = raw->data + raw->len;
+	const char *root = find_in(raw->data, end, "<svg");
 	const char *root_end = root ? memchr(root, '>', (size_t)(end - root)) : NULL;
 	if (!root_end) {
 		rc = plenum_error(PLENUM_EIO, "cairo wrote an SVG without a root element");
@@ -368,7 +355,7 @@ int plenum_render_svg(plenum_buf *out, double w, double h, const plenum_render_m
 	char wt[48], ht[48];
 	mm_text(wt, sizeof wt, w);
 	mm_text(ht, sizeof ht, h);
-	rc = plenum_buf_append(out, raw.data, (size_t)(root - raw.data));
+	rc = plenum_buf_append(out, raw->data, (size_t)(root - raw->data));
 	if (rc >= 0)
 		rc = plenum_buf_printf(out,
 		                       "<svg xmlns=\"http://www.w3.org/2000/svg\" "
@@ -414,10 +401,7 @@ int plenum_render_svg(plenum_buf *out, double w, double h, const plenum_render_m
 	if (rc >= 0)
 		rc = PLENUM_OK;
 done:
-	if (cr)
-		cairo_destroy(cr);
-	cairo_surface_destroy(surf);
-	plenum_buf_free(&raw);
+	plenum_surface_close_(&s);
 	if (rc < 0)
 		out->len = keep;
 	return rc;
@@ -471,8 +455,10 @@ static int is_ascii(const char *s)
 	return 1;
 }
 
-int plenum_render_png(plenum_buf *out, double w, double h, double dpi,
-                      const plenum_render_meta *meta, plenum_render_page_fn fn, void *payload)
+/* One PNG page w x h (m) at dpi, RGB, with pHYs, drawn in strips so that
+ * memory stays small at any size. */
+static int png_file(plenum_buf *out, double w, double h, double dpi, const file_meta *meta,
+                    page_fn fn, void *payload)
 {
 	double scale = dpi / 0.0254; /* pixels per metre */
 	double fw = floor(w * scale + 0.5), fh = floor(h * scale + 0.5);
@@ -489,14 +475,14 @@ int plenum_render_png(plenum_buf *out, double w, double h, double dpi,
 	png_structp png = NULL;
 	png_infop info = NULL;
 	unsigned char *volatile row = NULL;
-	cairo_surface_t *volatile img = NULL;
+	plenum_surface_ img = PLENUM_SURFACE_INIT_; /* one strip, drawn again and again */
 
 	png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &s, png_sink_error, png_sink_warning);
 	if (png)
 		info = png_create_info_struct(png);
 	row = malloc((size_t)width * 3);
-	img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, STRIP_ROWS);
-	if (!png || !info || !row || cairo_surface_status(img)) {
+	if (!png || !info || !row ||
+	    plenum_surface_open_(&img, PLENUM_SURFACE_PNG, width, STRIP_ROWS) < 0) {
 		rc = plenum_error(PLENUM_ENOMEM, "out of memory for a %d x %d PNG", width, height);
 		goto done;
 	}
@@ -530,24 +516,26 @@ int plenum_render_png(plenum_buf *out, double w, double h, double dpi,
 	png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
 	png_write_info(png, info);
 
-	int stride = cairo_image_surface_get_stride(img);
+	int stride = cairo_image_surface_get_stride(img.surface);
 	for (int y0 = 0; y0 < height; y0 += STRIP_ROWS) {
-		cairo_t *cr = cairo_create(img);
+		cairo_t *cr = img.cr;
+		cairo_save(cr);
 		cairo_set_source_rgb(cr, 1, 1, 1);
 		cairo_paint(cr);
 		cairo_set_tolerance(cr, 0.05);
-		plenum_render_font_options(cr);
+		plenum_template_font_options_(cr);
 		cairo_translate(cr, 0, -(double)y0);
 		cairo_scale(cr, scale, scale);
 		fn(cr, 0, payload);
+		cairo_restore(cr);
+		cairo_new_path(cr);
 		cairo_status_t st = cairo_status(cr);
-		cairo_destroy(cr);
 		if (st) {
-			rc = cairo_fail("PNG", st);
+			rc = plenum_surface_error_("PNG", st);
 			goto done;
 		}
-		cairo_surface_flush(img);
-		const unsigned char *data = cairo_image_surface_get_data(img);
+		cairo_surface_flush(img.surface);
+		const unsigned char *data = cairo_image_surface_get_data(img.surface);
 		int rows = height - y0 < STRIP_ROWS ? height - y0 : STRIP_ROWS;
 		for (int r = 0; r < rows; r++) {
 			const uint32_t *px = (const uint32_t *)(const void *)(data + (size_t)r * (size_t)stride);
@@ -564,9 +552,68 @@ int plenum_render_png(plenum_buf *out, double w, double h, double dpi,
 done:
 	png_destroy_write_struct(&png, &info);
 	free(row);
-	if (img)
-		cairo_surface_destroy(img);
+	plenum_surface_close_(&img);
 	if (rc < 0)
 		out->len = keep;
+	return rc;
+}
+
+/* ---- the template as a file ---- */
+
+int plenum_template_render(plenum_buf *out, const plenum_design *d,
+                           const plenum_template_options *opts)
+{
+	layout L;
+	plenum_buf xml = PLENUM_BUF_INIT;
+	double *sizes = NULL;
+	char title[PLENUM_NAME_MAX + 40];
+	int rc = plenum_template_layout_(&L, d, opts);
+	if (rc < 0)
+		goto done;
+	fmt(title, sizeof title, "%s: drilling template", d->name[0] ? d->name : "design");
+	file_meta meta = {title, "plenum " PLENUM_VERSION, L.iso_date[0] ? L.iso_date : NULL,
+	                  L.pdf_date[0] ? L.pdf_date : NULL, NULL, 0};
+	switch (L.o.format) {
+	case PLENUM_TEMPLATE_PDF:
+		sizes = malloc(2 * L.plan.npages * sizeof *sizes);
+		if (!sizes) {
+			rc = oom();
+			goto done;
+		}
+		for (size_t k = 0; k < L.plan.npages; k++) {
+			sizes[2 * k] = L.plan.pages[k].width;
+			sizes[2 * k + 1] = L.plan.pages[k].height;
+		}
+		rc = pdf_file(out, L.plan.npages, sizes, &meta, plenum_template_draw_page_, &L);
+		break;
+	case PLENUM_TEMPLATE_SVG:
+		if ((rc = plenum_design_write_xml(d, &xml)) < 0)
+			goto done;
+		meta.design_xml = xml.data;
+		meta.design_xml_len = xml.len;
+		L.text_paths = 1;
+		rc = svg_file(out, L.plan.pages[0].width, L.plan.pages[0].height, &meta,
+		              plenum_template_draw_page_, &L);
+		break;
+	case PLENUM_TEMPLATE_PNG:
+		rc = png_file(out, L.plan.pages[0].width, L.plan.pages[0].height, L.o.dpi, &meta,
+		              plenum_template_draw_page_, &L);
+		break;
+	}
+done:
+	free(sizes);
+	plenum_buf_free(&xml);
+	plenum_template_layout_free_(&L);
+	return rc < 0 ? rc : 0;
+}
+
+int plenum_template_write(const char *path, const plenum_design *d,
+                          const plenum_template_options *opts)
+{
+	plenum_buf b = PLENUM_BUF_INIT;
+	int rc = plenum_template_render(&b, d, opts);
+	if (rc >= 0)
+		rc = plenum_write_file_atomic(path, b.data, b.len);
+	plenum_buf_free(&b);
 	return rc;
 }
