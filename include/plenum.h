@@ -27,7 +27,7 @@
 #include "plenum/gcode.h"
 #include "plenum/paper.h"
 #include "plenum/surface.h"
-#include "plenum/render.h"
+#include "plenum/template.h"
 #include "plenum/track.h"
 #include "plenum/track_table.h"
 #include "plenum/model.h"

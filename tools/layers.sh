@@ -2,8 +2,8 @@
 # tools/layers.sh BUILD: `make layers`.  The library's folders are layers
 # along the data flow, and every arrow points down the list below: a file
 # may include the private headers (src/LAYER/*.h) and the public headers
-# (include/plenum/NAME.h, the API of src/LAYER/NAME.c or of the folder
-# src/NAME/) only of its own layer and earlier ones, and its object file may
+# (include/plenum/NAME.h, the API of src/LAYER/NAME.c, of the files
+# src/LAYER/NAME_*.c or of the folder src/NAME/) only of its own layer and earlier ones, and its object file may
 # call only functions defined there.  Prints each arrow that points up and
 # exits 1 if there is one.  docs/architecture.md describes the layers.
 set -eu
@@ -22,10 +22,12 @@ rank() {
 	echo 99
 }
 
-# home NAME: the layer a public header plenum/NAME.h belongs to.
+# home NAME: the layer a public header plenum/NAME.h belongs to: the API of
+# src/LAYER/NAME.c, of a module split into src/LAYER/NAME_*.c, or of the
+# folder src/NAME/.
 home() {
 	for l in $LAYERS; do
-		if [ -f "src/$l/$1.c" ] || [ "$l" = "$1" ]; then
+		if [ -f "src/$l/$1.c" ] || [ "$l" = "$1" ] || ls "src/$l/$1"_*.c > /dev/null 2>&1; then
 			echo "$l"
 			return
 		fi
@@ -59,7 +61,7 @@ done
 for h in include/plenum/*.h; do
 	n=$(basename "$h" .h)
 	hl=$(home "$n")
-	[ "$hl" = "?" ] && { echo "$h belongs to no layer (no src/*/$n.c, no src/$n/)" >> "$bad"; continue; }
+	[ "$hl" = "?" ] && { echo "$h belongs to no layer (no src/*/$n.c or ${n}_*.c, no src/$n/)" >> "$bad"; continue; }
 	sed -n 's/^#include "\([^"]*\)".*/\1/p' "$h" | while read -r inc; do
 		il=$(home "$(basename "$inc" .h)")
 		if [ "$il" != "?" ] && [ "$(rank "$il")" -gt "$(rank "$hl")" ]; then

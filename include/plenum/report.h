@@ -28,7 +28,7 @@
 #include "design.h"
 #include "evaluate.h"
 #include "model.h"
-#include "render.h"
+#include "template.h"
 #include "stats.h"
 #include "track_table.h"
 

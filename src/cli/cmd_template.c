@@ -1,12 +1,12 @@
 /* src/cli/cmd_template.c: `plenum template DESIGN -o OUT.pdf|OUT.svg|OUT.png`,
- * the 1:1 drilling template (include/plenum/render.h). */
+ * the 1:1 drilling template (include/plenum/template.h). */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
 #include "plenum/plot.h"
-#include "plenum/render.h"
+#include "plenum/template.h"
 
 enum { OPT_PAPER = 256, OPT_PATCH, OPT_DPI, OPT_FORCE, OPT_MARGIN };
 

@@ -13,7 +13,7 @@
 #include "plenum/design_io.h"
 #include "plenum/drill.h"
 #include "plenum/export.h"
-#include "plenum/render.h"
+#include "plenum/template.h"
 #include "plenum/units.h"
 #include "util/xml_internal.h"
 

@@ -10,7 +10,7 @@
 #include <stdio.h>
 #include <cairo.h>
 #include "plenum/common.h"
-#include "plenum/render.h"
+#include "plenum/template.h"
 #include "plenum/units.h"
 #include "util/c_locale.h"
 

@@ -1,4 +1,4 @@
-/* tests/unit/test_render.c: the drilling template (include/plenum/render.h):
+/* tests/unit/test_render.c: the drilling template (include/plenum/template.h):
  * paper sizes, the page plan (single pages, tiles whose seams miss the
  * array, registration marks, every hole on exactly one page), the drilling
  * order shared with `plenum gcode`, the PDF's incremental update and

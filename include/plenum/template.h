@@ -1,4 +1,4 @@
-/* plenum/render.h: the 1:1 drilling template of a design, drawn with cairo as
+/* plenum/template.h: the 1:1 drilling template of a design, drawn with cairo as
  * PDF, SVG or PNG.  Every hole is a circle of its drill's true diameter with a
  * punch crosshair, numbered in the order `plenum gcode` drills it; rulers of
  * 100 mm and 4 in check the print scale.  A sheet larger than the paper is
@@ -13,8 +13,8 @@
  * plenum_template_render gives the bytes instead; the caller frees them.
  * The same design and options always give the same bytes: dates come from
  * the design or from options.source_date_epoch, never from the clock. */
-#ifndef PLENUM_RENDER_H
-#define PLENUM_RENDER_H
+#ifndef PLENUM_TEMPLATE_H
+#define PLENUM_TEMPLATE_H
 
 #include <stddef.h>
 #include <stdint.h>
