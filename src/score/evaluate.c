@@ -6,7 +6,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "score/schedule.h"
+#include "score/schedule_internal.h"
 #include "util/parallel_internal.h"
 #include "plenum/common.h"
 #include "plenum/metrics.h"

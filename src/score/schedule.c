@@ -6,8 +6,8 @@
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
-#include "score/schedule.h"
-#include "sim/lanes.h"
+#include "score/schedule_internal.h"
+#include "sim/lanes_internal.h"
 #include "sim/model_internal.h"
 #include "plenum/common.h"
 

@@ -12,7 +12,7 @@
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
-#include "sim/lanes.h"
+#include "sim/lanes_internal.h"
 #include "sim/sim_internal.h"
 #include "plenum/common.h"
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))

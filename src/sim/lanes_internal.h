@@ -1,8 +1,8 @@
-/* src/sim/lanes.h: eight trajectories stepped together (src/sim/lanes.c),
- * private to the library.  The caller's schedule says how far each chunk
- * of steps goes and takes its samples between chunks. */
-#ifndef PLENUM_LANES_H
-#define PLENUM_LANES_H
+/* src/sim/lanes_internal.h: eight trajectories stepped together
+ * (src/sim/lanes.c), private to the library.  The caller's schedule says
+ * how far each chunk of steps goes and takes its samples between chunks. */
+#ifndef PLENUM_LANES_INTERNAL_H
+#define PLENUM_LANES_INTERNAL_H
 
 #include "plenum/model.h"
 #include "plenum/sim.h"

@@ -1,8 +1,8 @@
-/* src/score/schedule.h: the constants of J (docs/objective.md explains
- * each), a batch of releases and the score of one (src/score/schedule.c),
- * private to the library. */
-#ifndef PLENUM_SCHEDULE_H
-#define PLENUM_SCHEDULE_H
+/* src/score/schedule_internal.h: the constants of J (docs/objective.md
+ * explains each), a batch of releases and the score of one
+ * (src/score/schedule.c), private to the library. */
+#ifndef PLENUM_SCHEDULE_INTERNAL_H
+#define PLENUM_SCHEDULE_INTERNAL_H
 
 #include "score/metrics_internal.h"
 #include "plenum/evaluate.h"
