@@ -186,6 +186,20 @@ typedef struct {
  * design is valid), negative only when memory ran out.  Spacing is checked
  * on a grid, so 100 000 holes take well under a second. */
 int plenum_design_validate(const plenum_design *d, plenum_violations *out);
+/* The validity gate of everything that makes something from a design (the
+ * template, G-code, export): validates d and returns 0 when it keeps every
+ * rule.  When it does not, the last error says so in one message (the
+ * number of problems, the first three, and how many more
+ * plenum_design_validate lists) and PLENUM_EINVALID comes back.  When out is
+ * not NULL (and empty, PLENUM_VIOLATIONS_INIT) it receives the violations
+ * either way, for a caller that goes on anyway, e.g. to draw a template with
+ * its faults in red; the caller frees them.  PLENUM_ENOMEM when memory ran
+ * out (out is then empty).
+ *
+ *     if ((rc = plenum_design_require_valid(d, NULL)) < 0)
+ *         return rc;
+ */
+int plenum_design_require_valid(const plenum_design *d, plenum_violations *out);
 void plenum_violations_free(plenum_violations *v);
 
 #ifdef __cplusplus

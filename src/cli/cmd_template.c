@@ -144,28 +144,23 @@ int cmd_template(int argc, char **argv)
 		goto done;
 	}
 	plenum_violations viol = PLENUM_VIOLATIONS_INIT;
-	if (plenum_design_validate(&d, &viol) < 0) {
+	int valid = plenum_design_require_valid(&d, &viol);
+	if (valid < 0 && valid != PLENUM_EINVALID) {
 		cli_lib_error();
 		rc = CLI_FAIL;
 		goto done;
 	}
-	if (viol.count || viol.dropped) {
-		for (size_t k = 0; k < viol.count; k++) {
-			if (o.force)
-				cli_warn("%s", viol.items[k].message);
-			else
-				cli_error("%s", viol.items[k].message);
-		}
-		if (viol.dropped)
-			cli_error("... and %zu more problems", viol.dropped);
+	if (valid == PLENUM_EINVALID) {
 		size_t total = viol.count + viol.dropped;
 		if (!o.force) {
-			cli_error("%s is not a valid design (%zu problem%s); --force draws it with the "
-			          "faults in red", argv[optind], total, total == 1 ? "" : "s");
+			cli_lib_error();
+			cli_error("%s is not a valid design: `plenum check %s` lists every problem; "
+			          "--force draws it with the faults in red", argv[optind], argv[optind]);
 			plenum_violations_free(&viol);
 			rc = CLI_FAIL;
 			goto done;
 		}
+		cli_warn("%s", plenum_error_message());
 		cli_warn("drawing an invalid design: %zu problem%s marked in red", total,
 		         total == 1 ? "" : "s");
 	}

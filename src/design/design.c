@@ -698,6 +698,37 @@ int plenum_design_validate(const plenum_design *d, plenum_violations *out)
 	return rc;
 }
 
+/* The problems a refusal names; the rest are counted. */
+#define GATE_SHOWN 3
+
+int plenum_design_require_valid(const plenum_design *d, plenum_violations *out)
+{
+	plenum_violations local = PLENUM_VIOLATIONS_INIT, *v = out ? out : &local;
+	int rc = plenum_design_validate(d, v);
+	size_t total = v->count + v->dropped;
+	if (rc == 0 && total == 1) {
+		rc = plenum_error(PLENUM_EINVALID, "design '%s' is invalid: %s", d->name,
+		                  v->items[0].message);
+	} else if (rc == 0 && total > 1) {
+		char list[GATE_SHOWN * (sizeof v->items[0].message + 32)] = "";
+		size_t shown = v->count < GATE_SHOWN ? v->count : GATE_SHOWN, n = 0;
+		for (size_t k = 0; k < shown && n < sizeof list; k++)
+			n += (size_t)snprintf(list + n, sizeof list - n, "%s[%zu] %s", k ? "; " : "",
+			                      k + 1, v->items[k].message);
+		if (total > shown)
+			rc = plenum_error(PLENUM_EINVALID,
+			                  "design '%s' is invalid (%zu problems): %s; and %zu more "
+			                  "problems (validating the design lists them all)",
+			                  d->name, total, list, total - shown);
+		else
+			rc = plenum_error(PLENUM_EINVALID, "design '%s' is invalid (%zu problems): %s",
+			                  d->name, total, list);
+	}
+	if (!out || rc == PLENUM_ENOMEM)
+		plenum_violations_free(v);
+	return rc;
+}
+
 void plenum_violations_free(plenum_violations *v)
 {
 	free(v->items);

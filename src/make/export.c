@@ -106,18 +106,11 @@ static void job_free(job *j)
 static int job_make(job *j, const plenum_design *d, const plenum_export_options *o)
 {
 	int rc = 0;
-	plenum_violations v = PLENUM_VIOLATIONS_INIT;
 	memset(j, 0, sizeof *j);
 	j->d = d;
 	j->o = o;
-	if ((rc = plenum_design_validate(d, &v)) < 0)
+	if ((rc = plenum_design_require_valid(d, NULL)) < 0)
 		goto done;
-	if (v.count) {
-		rc = plenum_error(PLENUM_EINVALID, "design '%s' is not valid (%zu violation%s): %s",
-		                  d->name, v.count + v.dropped, v.count + v.dropped == 1 ? "" : "s",
-		                  v.items[0].message);
-		goto done;
-	}
 	if (!d->nholes) {
 		rc = plenum_error(PLENUM_EINPUT, "design '%s' has no holes to export", d->name);
 		goto done;
@@ -154,7 +147,6 @@ static int job_make(job *j, const plenum_design *d, const plenum_export_options 
 			if (j->tools[t] == d->holes[i].drill)
 				j->count[t]++;
 done:
-	plenum_violations_free(&v);
 	return rc;
 }
 

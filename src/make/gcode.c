@@ -528,23 +528,7 @@ static int check_design(const plenum_design *d)
 			                    DRILL_NAME(h->drill),
 			                    mm(b3, sizeof b3, d->sheet.width), mm(b4, sizeof b4, d->sheet.height));
 	}
-	plenum_violations v = PLENUM_VIOLATIONS_INIT;
-	int rc = plenum_design_validate(d, &v);
-	if (rc < 0)
-		goto done;
-	if (v.count) {
-		if (v.count == 1)
-			rc = plenum_error(PLENUM_EINVALID, "design '%s' is invalid: %s", d->name,
-			                  v.items[0].message);
-		else
-			rc = plenum_error(PLENUM_EINVALID,
-			                  "design '%s' is invalid: %s (and %zu more problems; "
-			                  "`plenum check` lists them)",
-			                  d->name, v.items[0].message, v.count - 1);
-	}
-done:
-	plenum_violations_free(&v);
-	return rc;
+	return plenum_design_require_valid(d, NULL);
 }
 
 typedef struct {

@@ -125,7 +125,8 @@ run template "$T/bad.xml" -o "$T/inv.pdf"
 expect_status 1
 expect_err "holes 1 and 2 are 0.200 in"
 expect_err "hole 3 (#10) is outside the allowed #40-#25"
-expect_err "not a valid design (2 problems); --force"
+expect_err "design 'bad' is invalid (2 problems)"
+expect_err "not a valid design: \`plenum check $T/bad.xml\` lists every problem; --force"
 [ "$(cat "$T/inv.pdf")" = old ] || fail "a refused design changed the output file"
 run template "$T/bad.xml" -o "$T/inv.png" --force --paper tabloid --dpi 100
 expect_status 0

@@ -873,6 +873,37 @@ static void test_copy_and_region(void)
 	CHECK(hx == 0.05 && hy == 0.1);
 }
 
+/* The one validity gate: a count, the first three problems, how many more,
+ * and no command line's wording in the library's message. */
+static void test_require_valid(void)
+{
+	plenum_design d;
+	base(&d);
+	plenum_violations v = PLENUM_VIOLATIONS_INIT;
+	CHECK_EQ_INT(plenum_design_require_valid(&d, NULL), 0);
+	CHECK_EQ_INT(plenum_design_require_valid(&d, &v), 0);
+	CHECK_EQ_INT((int)v.count, 0);
+	plenum_violations_free(&v);
+
+	plenum_design_add_hole(&d, 4, 0.1 * IN, 0, 32); /* too close to hole 1 */
+	CHECK_EQ_INT(plenum_design_require_valid(&d, NULL), PLENUM_EINVALID);
+	CHECK_CONTAINS(plenum_error_message(), "design 'default' is invalid: holes 1 and 4 are");
+	CHECK(!strstr(plenum_error_message(), "problems"));
+
+	for (int k = 0; k < 4; k++) /* four more in a row 0.1 in apart: 6 pairs */
+		plenum_design_add_hole(&d, 5 + k, -1 * IN - 0.1 * IN * k, 1 * IN, 32);
+	CHECK_EQ_INT(plenum_design_require_valid(&d, &v), PLENUM_EINVALID);
+	CHECK_EQ_INT((int)v.count, 7);
+	const char *m = plenum_error_message();
+	CHECK_CONTAINS(m, "design 'default' is invalid (7 problems): [1] ");
+	CHECK_CONTAINS(m, "; [3] ");
+	CHECK(!strstr(m, "[4]"));
+	CHECK_CONTAINS(m, "; and 4 more problems (validating the design lists them all)");
+	CHECK(!strstr(m, "plenum check") && !strchr(m, '`'));
+	plenum_violations_free(&v);
+	plenum_design_free(&d);
+}
+
 int main(void)
 {
 	RUN(test_defaults);
@@ -893,5 +924,6 @@ int main(void)
 	RUN(test_capacity);
 	RUN(test_flow_supply_pressure);
 	RUN(test_copy_and_region);
+	RUN(test_require_valid);
 	return HARNESS_END();
 }
