@@ -15,6 +15,7 @@
 
 #include "plenum/common.h"
 #include "plenum/units.h"
+#include "plenum/xml.h"
 #include "plenum/drill.h"
 #include "plenum/design.h"
 #include "plenum/design_io.h"

@@ -8,6 +8,7 @@
 
 #include "common.h"
 #include "design.h"
+#include "xml.h" /* the readers' hostile-input rules, plenum_xml_harden */
 
 #ifdef __cplusplus
 extern "C" {
@@ -80,14 +81,6 @@ int plenum_design_save(const plenum_design *d, const char *path, plenum_format f
 
 /* Names d after the file: "layouts/mine.svg" gives "mine". */
 void plenum_design_name_from_path(plenum_design *d, const char *path);
-
-/* Refuses documents that could reach outside themselves: any DOCTYPE
- * (and so every entity declaration).  Shared by every XML reader
- * (designs, SVG layouts).  Returns 0 or PLENUM_EINPUT naming the line. */
-int plenum_xml_refuse_doctype(const char *data, size_t len, const char *name);
-/* Installs libxml2's settings for hostile input (no network, an entity
- * loader that refuses every external resource).  Idempotent. */
-void plenum_xml_harden(void);
 
 #ifdef __cplusplus
 }

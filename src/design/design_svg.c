@@ -15,12 +15,11 @@
 #include <libxml/parser.h>
 #include <libxml/SAX2.h>
 #include <libxml/tree.h>
-#include <libxml/xmlerror.h>
 #include "plenum/common.h"
 #include "plenum/design_io.h"
 #include "plenum/drill.h"
 #include "plenum/units.h"
-#include "util/xml_internal.h"
+#include "util/xml.h"
 #include "util/c_locale.h"
 
 #define SVG_NS "http://www.w3.org/2000/svg"
@@ -1478,35 +1477,11 @@ int plenum_design_parse_svg(plenum_design *out, const char *data, size_t len,
 	svg_reader r = {0};
 	r.file = name;
 	r.opts = opts;
-	xmlParserCtxtPtr ctxt = NULL;
+	static const plenum_xml_read_options_ read = {"an SVG drawing", start_element, 1};
 	xmlDocPtr doc = NULL;
-	plenum_xml_capture_ cap = {0};
-	int rc = 0;
 	xmlNodePtr design = NULL;
-	plenum_xml_harden();
-	if (len == 0)
-		return plenum_error(PLENUM_EINPUT, "%s: the file is empty, not an SVG drawing", name);
-	if (len > INT32_MAX)
-		return plenum_error(PLENUM_EINPUT, "%s: too large", name);
-	if ((rc = plenum_xml_refuse_doctype(data, len, name)) < 0)
-		return rc;
-	ctxt = xmlNewParserCtxt();
-	if (!ctxt || !ctxt->sax) {
-		rc = plenum_error(PLENUM_ENOMEM, "out of memory");
-		goto done;
-	}
-	ctxt->sax->startElementNs = start_element;
-	xmlSetStructuredErrorFunc(&cap, plenum_xml_capture_error_);
-	doc = xmlCtxtReadMemory(ctxt, data, (int)len, name, NULL,
-	                        XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING |
-	                        XML_PARSE_BIG_LINES);
-	xmlSetStructuredErrorFunc(NULL, NULL);
-	if (!doc || cap.have) {
-		rc = plenum_error(PLENUM_EINPUT, "%s:%d: not well-formed XML: %s", name, cap.line,
-		                  cap.have ? cap.message : "cannot parse");
-		goto done;
-	}
-	if ((rc = plenum_xml_refuse_dtd_(doc, name)) < 0)
+	int rc = plenum_xml_read_(&doc, data, len, name, &read);
+	if (rc < 0)
 		goto done;
 	xmlNodePtr root = xmlDocGetRootElement(doc);
 	if (!is_svg(root, "svg")) {
@@ -1614,7 +1589,5 @@ done:
 	free(r.ids);
 	if (doc)
 		xmlFreeDoc(doc);
-	if (ctxt)
-		xmlFreeParserCtxt(ctxt);
 	return rc;
 }

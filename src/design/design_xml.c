@@ -3,115 +3,21 @@
  * before they are read.  Hostile input is refused: no DOCTYPE and so no
  * entity declarations, no network, no external resources, bounded sizes. */
 #include <math.h>
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <libxml/parser.h>
 #include <libxml/tree.h>
-#include <libxml/xmlschemas.h>
-#include <libxml/xmlerror.h>
 #include "plenum/common.h"
 #include "plenum/design_io.h"
 #include "plenum/drill.h"
 #include "plenum/units.h"
-#include "util/xml_internal.h"
+#include "util/xml.h"
 
 extern const char plenum_design_schema[];
 extern const unsigned long plenum_design_schema_len;
 
-/* ---- hardening shared by every XML reader ---- */
-
-static xmlParserInputPtr refuse_loader(const char *url, const char *id, xmlParserCtxtPtr ctxt)
-{
-	(void)id;
-	(void)ctxt;
-	(void)url;
-	return NULL;
-}
-
-static pthread_once_t harden_once = PTHREAD_ONCE_INIT;
-
-static void harden(void)
-{
-	xmlInitParser();
-	xmlSetExternalEntityLoader(refuse_loader);
-}
-
-void plenum_xml_harden(void)
-{
-	pthread_once(&harden_once, harden);
-}
-
-int plenum_xml_refuse_doctype(const char *data, size_t len, const char *name)
-{
-	static const char *const bad[] = {"<!DOCTYPE", "<!ENTITY", "<!ELEMENT", "<!ATTLIST"};
-	size_t line = 1;
-	for (size_t i = 0; i < len; i++) {
-		if (data[i] == '\n')
-			line++;
-		if (data[i] != '<' || i + 1 >= len || data[i + 1] != '!')
-			continue;
-		for (size_t k = 0; k < sizeof bad / sizeof *bad; k++) {
-			size_t n = strlen(bad[k]);
-			if (i + n <= len && !memcmp(data + i, bad[k], n))
-				return plenum_error(PLENUM_EINPUT,
-				                    "%s:%zu: document type declarations are refused "
-				                    "(they can declare entities that read other files or expand "
-				                    "without bound); remove the <!DOCTYPE ...> block",
-				                    name, line);
-		}
-	}
-	return 0;
-}
-
-int plenum_xml_refuse_dtd_(const xmlDoc *doc, const char *name)
-{
-	if (doc->intSubset || doc->extSubset)
-		return plenum_error(PLENUM_EINPUT,
-		                    "%s: document type declarations are refused (they can declare "
-		                    "entities that read other files or expand without bound); remove "
-		                    "the <!DOCTYPE ...> block", name);
-	return 0;
-}
-
-/* ---- errors from libxml2 ---- */
-
-void plenum_xml_capture_error_(void *payload, xmlErrorPtr err)
-{
-	plenum_xml_capture_ *c = payload;
-	if (c->have || !err || err->level < XML_ERR_ERROR)
-		return;
-	c->have = 1;
-	c->line = err->line;
-	c->node = err->node;
-	snprintf(c->message, sizeof c->message, "%s", err->message ? err->message : "error");
-	size_t n = strlen(c->message);
-	while (n && (c->message[n - 1] == '\n' || c->message[n - 1] == ' '))
-		c->message[--n] = '\0';
-}
-
-/* ---- the schema, compiled once ---- */
-
-static pthread_once_t schema_once = PTHREAD_ONCE_INIT;
-static xmlSchemaPtr schema;
-
-xmlSchemaPtr plenum_xml_schema_compile_(const char *xsd, unsigned long len)
-{
-	plenum_xml_harden();
-	xmlSchemaPtr out = NULL;
-	xmlSchemaParserCtxtPtr pc = xmlSchemaNewMemParserCtxt(xsd, (int)len);
-	if (pc) {
-		out = xmlSchemaParse(pc);
-		xmlSchemaFreeParserCtxt(pc);
-	}
-	return out;
-}
-
-static void schema_load(void)
-{
-	schema = plenum_xml_schema_compile_(plenum_design_schema, plenum_design_schema_len);
-}
+static plenum_xml_schema_ schema = PLENUM_XML_SCHEMA_("design", plenum_design_schema, plenum_design_schema_len);
 
 /* ---- reading ---- */
 
@@ -374,20 +280,8 @@ static int schema_failure(const char *file, const plenum_xml_capture_ *c)
 		if (rc < 0)
 			return rc;
 	}
-	/* libxml2 names elements as {namespace}name; plain names read better. */
 	char msg[512];
-	size_t o = 0;
-	for (const char *p = c->message; *p && o + 1 < sizeof msg; p++) {
-		if (*p == '{') {
-			const char *q = strchr(p, '}');
-			if (q) {
-				p = q;
-				continue;
-			}
-		}
-		msg[o++] = *p;
-	}
-	msg[o] = '\0';
+	plenum_xml_plain_names_(msg, sizeof msg, c->message);
 	int line = c->line ? c->line : (c->node ? node_line(c->node) : 0);
 	return plenum_error(PLENUM_EINPUT, "%s:%d: %s", file, line, msg);
 }
@@ -397,26 +291,11 @@ int plenum_design_parse_xml(plenum_design *out, const char *data, size_t len,
 {
 	(void)opts;
 	plenum_design_init(out);
+	static const plenum_xml_read_options_ read = {"a design", NULL, 0};
 	xmlDocPtr doc = NULL;
-	xmlSchemaValidCtxtPtr vc = NULL;
-	plenum_xml_capture_ cap = {0};
-	int rc = 0;
-	plenum_xml_harden();
-	if (len == 0)
-		return plenum_error(PLENUM_EINPUT, "%s: the file is empty, not a design", name);
-	if (len > INT32_MAX)
-		return plenum_error(PLENUM_EINPUT, "%s: too large", name);
-	if ((rc = plenum_xml_refuse_doctype(data, len, name)) < 0)
-		return rc;
-	xmlSetStructuredErrorFunc(&cap, plenum_xml_capture_error_);
-	doc = xmlReadMemory(data, (int)len, name, NULL,
-	                    XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
-	if (!doc || cap.have) {
-		rc = plenum_error(PLENUM_EINPUT, "%s:%d: not well-formed XML: %s", name, cap.line,
-		                  cap.have ? cap.message : "cannot parse");
-		goto done;
-	}
-	if ((rc = plenum_xml_refuse_dtd_(doc, name)) < 0)
+	plenum_xml_capture_ cap;
+	int rc = plenum_xml_read_(&doc, data, len, name, &read);
+	if (rc < 0)
 		goto done;
 	xmlNodePtr root = xmlDocGetRootElement(doc);
 	if (!root || !is_ours(root, "design")) {
@@ -429,19 +308,9 @@ int plenum_design_parse_xml(plenum_design *out, const char *data, size_t len,
 		                  *ns ? "'" : "", PLENUM_DESIGN_NS);
 		goto done;
 	}
-	pthread_once(&schema_once, schema_load);
-	if (!schema) {
-		rc = plenum_error(PLENUM_EINPUT, "the built-in design schema does not compile");
-		goto done;
-	}
-	vc = xmlSchemaNewValidCtxt(schema);
-	if (!vc) {
-		rc = plenum_error(PLENUM_ENOMEM, "out of memory");
-		goto done;
-	}
-	xmlSchemaSetValidStructuredErrors(vc, plenum_xml_capture_error_, &cap);
-	if (xmlSchemaValidateDoc(vc, doc) != 0 || cap.have) {
-		rc = schema_failure(name, &cap);
+	if ((rc = plenum_xml_validate_(&schema, doc, &cap)) != 0) {
+		if (rc > 0)
+			rc = schema_failure(name, &cap);
 		goto done;
 	}
 	reader r = {name, root};
@@ -465,30 +334,12 @@ int plenum_design_parse_xml(plenum_design *out, const char *data, size_t len,
 		}
 	}
 done:
-	xmlSetStructuredErrorFunc(NULL, NULL);
-	if (vc)
-		xmlSchemaFreeValidCtxt(vc);
 	if (doc)
 		xmlFreeDoc(doc);
 	return rc;
 }
 
 /* ---- writing ---- */
-
-int plenum_xml_put_escaped_(plenum_buf *b, const char *s)
-{
-	int rc = 0;
-	for (; *s && rc == 0; s++) {
-		switch (*s) {
-		case '&': rc = plenum_buf_puts(b, "&amp;"); break;
-		case '<': rc = plenum_buf_puts(b, "&lt;"); break;
-		case '>': rc = plenum_buf_puts(b, "&gt;"); break;
-		case '"': rc = plenum_buf_puts(b, "&quot;"); break;
-		default: rc = plenum_buf_append(b, s, 1); break;
-		}
-	}
-	return rc;
-}
 
 static int put_qty(plenum_buf *b, const char *attr, double v, plenum_quantity q)
 {

@@ -14,7 +14,7 @@
 #include <cairo-svg.h>
 #include "util/c_locale.h"
 #include "make/render_internal.h"
-#include "util/xml_internal.h"
+#include "util/xml.h"
 
 #define PT_PER_M (72.0 / 0.0254)
 

@@ -15,7 +15,7 @@
 #include "plenum/export.h"
 #include "plenum/render.h"
 #include "plenum/units.h"
-#include "util/xml_internal.h"
+#include "util/xml.h"
 
 #define MM 1e3 /* mm per m */
 

@@ -4,19 +4,17 @@
  * cell's file records.  Specs are hostile input exactly as designs are
  * (src/design_xml.c): no DOCTYPE, no network, no external resources. */
 #include <math.h>
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <libxml/parser.h>
 #include <libxml/tree.h>
-#include <libxml/xmlschemas.h>
 #include "plenum/common.h"
 #include "plenum/design_io.h"
 #include "plenum/drill.h"
 #include "plenum/units.h"
 #include "study/study_internal.h"
-#include "util/xml_internal.h"
+#include "util/xml.h"
 
 extern const char plenum_study_schema[];
 extern const unsigned long plenum_study_schema_len;
@@ -76,15 +74,7 @@ static uint64_t hash_u64(uint64_t h, uint64_t v)
 	return hash_bytes(h, &v, sizeof v);
 }
 
-/* ---- the schema, compiled once ---- */
-
-static pthread_once_t schema_once = PTHREAD_ONCE_INIT;
-static xmlSchemaPtr schema;
-
-static void schema_load(void)
-{
-	schema = plenum_xml_schema_compile_(plenum_study_schema, plenum_study_schema_len);
-}
+static plenum_xml_schema_ schema = PLENUM_XML_SCHEMA_("study", plenum_study_schema, plenum_study_schema_len);
 
 /* ---- reading ---- */
 
@@ -500,21 +490,20 @@ static plenum_study *study_new(void)
 int plenum_study_parse(plenum_study **out, const char *data, size_t len, const char *name,
                        const char *dir, const plenum_study_load_options *opts)
 {
+	static const plenum_xml_read_options_ read = {"a study", NULL, 0};
 	plenum_study *s = NULL;
 	xmlDocPtr doc = NULL;
-	xmlSchemaValidCtxtPtr vc = NULL;
-	plenum_xml_capture_ cap = {0};
+	plenum_xml_capture_ cap;
 	int rc = 0;
 	*out = NULL;
-	plenum_xml_harden();
-	if (len == 0)
-		return plenum_error(PLENUM_EINPUT, "%s: the file is empty, not a study", name);
 	if (len > SPEC_MAX)
 		return plenum_error(PLENUM_EINPUT, "%s: larger than the limit of %zu bytes", name, SPEC_MAX);
-	if ((rc = plenum_xml_refuse_doctype(data, len, name)) < 0)
+	if ((rc = plenum_xml_read_(&doc, data, len, name, &read)) < 0)
 		return rc;
-	if (!(s = study_new()))
-		return plenum_error(PLENUM_ENOMEM, "out of memory");
+	if (!(s = study_new())) {
+		rc = plenum_error(PLENUM_ENOMEM, "out of memory");
+		goto done;
+	}
 	if (!(s->spec = malloc(len + 1))) {
 		rc = plenum_error(PLENUM_ENOMEM, "out of memory");
 		goto done;
@@ -522,16 +511,6 @@ int plenum_study_parse(plenum_study **out, const char *data, size_t len, const c
 	memcpy(s->spec, data, len);
 	s->spec[len] = '\0';
 	s->spec_len = len;
-	xmlSetStructuredErrorFunc(&cap, plenum_xml_capture_error_);
-	doc = xmlReadMemory(data, (int)len, name, NULL,
-	                    XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
-	if (!doc || cap.have) {
-		rc = plenum_error(PLENUM_EINPUT, "%s:%d: not well-formed XML: %s", name, cap.line,
-		                  cap.have ? cap.message : "cannot parse");
-		goto done;
-	}
-	if ((rc = plenum_xml_refuse_dtd_(doc, name)) < 0)
-		goto done;
 	xmlNodePtr root = xmlDocGetRootElement(doc);
 	if (!root || !is_ours(root, "study")) {
 		rc = plenum_error(PLENUM_EINPUT, "%s:%ld: not a plenum study: the root element is '%s', "
@@ -539,17 +518,9 @@ int plenum_study_parse(plenum_study **out, const char *data, size_t len, const c
 		                  root ? (const char *)root->name : "", PLENUM_STUDY_NS);
 		goto done;
 	}
-	pthread_once(&schema_once, schema_load);
-	if (!schema) {
-		rc = plenum_error(PLENUM_EINPUT, "the built-in study schema does not compile");
+	if ((rc = plenum_xml_validate_(&schema, doc, &cap)) < 0)
 		goto done;
-	}
-	if (!(vc = xmlSchemaNewValidCtxt(schema))) {
-		rc = plenum_error(PLENUM_ENOMEM, "out of memory");
-		goto done;
-	}
-	xmlSchemaSetValidStructuredErrors(vc, plenum_xml_capture_error_, &cap);
-	if (xmlSchemaValidateDoc(vc, doc) != 0 || cap.have) {
+	if (rc > 0) {
 		/* An axis' value that the schema refuses is explained in plenum's
 		 * words (the accepted units, the drill table) when its reader can. */
 		plenum_study_axis ax;
@@ -562,30 +533,16 @@ int plenum_study_parse(plenum_study **out, const char *data, size_t len, const c
 			if (rc < 0)
 				goto done;
 		}
-		/* libxml2 names elements as {namespace}name; plain names read better. */
 		char msg[512];
-		size_t o = 0;
-		for (const char *p = cap.message; *p && o + 1 < sizeof msg; p++) {
-			const char *q = *p == '{' ? strchr(p, '}') : NULL;
-			if (q) {
-				p = q;
-				continue;
-			}
-			msg[o++] = *p;
-		}
-		msg[o] = '\0';
+		plenum_xml_plain_names_(msg, sizeof msg, cap.message);
 		rc = plenum_error(PLENUM_EINPUT, "%s:%d: %s", name, cap.line, cap.have ? msg : "invalid");
 		goto done;
 	}
-	xmlSetStructuredErrorFunc(NULL, NULL);
 	if ((rc = read_elements(s, root, name, dir, opts)) < 0)
 		goto done;
 	*out = s;
 	s = NULL;
 done:
-	xmlSetStructuredErrorFunc(NULL, NULL);
-	if (vc)
-		xmlSchemaFreeValidCtxt(vc);
 	if (doc)
 		xmlFreeDoc(doc);
 	plenum_study_free(s);
