@@ -12,38 +12,42 @@
 #include "plenum/drill.h"
 #include "plenum/units.h"
 #include "util/c_locale.h"
+#include "util/names.h"
 
 #define PI 3.14159265358979323846
 
+static const char *const shape_names[] = {[PLENUM_REGION_RECTANGLE] = "rectangle",
+                                          [PLENUM_REGION_DISC] = "disc"};
+static const char *const supply_names[] = {[PLENUM_SUPPLY_PRESSURE] = "pressure",
+                                           [PLENUM_SUPPLY_FLOW] = "flow"};
+
 const char *plenum_region_shape_to_string(plenum_region_shape s)
 {
-	return s == PLENUM_REGION_DISC ? "disc" : "rectangle";
+	return PLENUM_NAME_OF_(shape_names, s, "rectangle");
 }
 
 int plenum_region_shape_from_string(plenum_region_shape *out, const char *s)
 {
-	if (!strcmp(s, "rectangle"))
-		*out = PLENUM_REGION_RECTANGLE;
-	else if (!strcmp(s, "disc"))
-		*out = PLENUM_REGION_DISC;
-	else
-		return plenum_error(PLENUM_EINPUT, "'%s' is not a region shape: use rectangle or disc", s);
+	int i = PLENUM_NAME_INDEX_(shape_names, s, PLENUM_NAME_EXACT);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "'%s' is not a region shape: use rectangle or disc",
+		                    s ? s : "");
+	*out = (plenum_region_shape)i;
 	return 0;
 }
 
 const char *plenum_supply_to_string(plenum_supply s)
 {
-	return s == PLENUM_SUPPLY_FLOW ? "flow" : "pressure";
+	return PLENUM_NAME_OF_(supply_names, s, "pressure");
 }
 
 int plenum_supply_from_string(plenum_supply *out, const char *s)
 {
-	if (!strcmp(s, "pressure"))
-		*out = PLENUM_SUPPLY_PRESSURE;
-	else if (!strcmp(s, "flow"))
-		*out = PLENUM_SUPPLY_FLOW;
-	else
-		return plenum_error(PLENUM_EINPUT, "'%s' is not an air supply: use pressure or flow", s);
+	int i = PLENUM_NAME_INDEX_(supply_names, s, PLENUM_NAME_EXACT);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "'%s' is not an air supply: use pressure or flow",
+		                    s ? s : "");
+	*out = (plenum_supply)i;
 	return 0;
 }
 

@@ -11,29 +11,23 @@
 #include "plenum/drill.h"
 #include "plenum/units.h"
 #include "util/c_locale.h"
+#include "util/names.h"
+
+static const char *const format_names[] = {[PLENUM_FORMAT_AUTO] = "auto", [PLENUM_FORMAT_XML] = "xml",
+                                           [PLENUM_FORMAT_TSV] = "tsv", [PLENUM_FORMAT_SVG] = "svg"};
 
 const char *plenum_format_to_string(plenum_format f)
 {
-	switch (f) {
-	case PLENUM_FORMAT_XML: return "xml";
-	case PLENUM_FORMAT_TSV: return "tsv";
-	case PLENUM_FORMAT_SVG: return "svg";
-	default: return "auto";
-	}
+	return PLENUM_NAME_OF_(format_names, f, "auto");
 }
 
 int plenum_format_from_string(plenum_format *out, const char *s)
 {
-	if (!strcmp(s, "xml"))
-		*out = PLENUM_FORMAT_XML;
-	else if (!strcmp(s, "tsv"))
-		*out = PLENUM_FORMAT_TSV;
-	else if (!strcmp(s, "svg"))
-		*out = PLENUM_FORMAT_SVG;
-	else if (!strcmp(s, "auto"))
-		*out = PLENUM_FORMAT_AUTO;
-	else
-		return plenum_error(PLENUM_EINPUT, "'%s' is not a design format: use xml, tsv or svg", s);
+	int i = PLENUM_NAME_INDEX_(format_names, s, PLENUM_NAME_EXACT);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "'%s' is not a design format: use xml, tsv or svg",
+		                    s ? s : "");
+	*out = (plenum_format)i;
 	return 0;
 }
 
@@ -41,13 +35,8 @@ plenum_format plenum_format_from_path(const char *path)
 {
 	char ext[16];
 	plenum_path_extension(path, ext, sizeof ext);
-	if (!strcmp(ext, "xml"))
-		return PLENUM_FORMAT_XML;
-	if (!strcmp(ext, "tsv"))
-		return PLENUM_FORMAT_TSV;
-	if (!strcmp(ext, "svg"))
-		return PLENUM_FORMAT_SVG;
-	return PLENUM_FORMAT_AUTO;
+	int i = PLENUM_NAME_INDEX_(format_names, ext, PLENUM_NAME_EXACT); /* ".auto" is AUTO too */
+	return i < 0 ? PLENUM_FORMAT_AUTO : (plenum_format)i;
 }
 
 /* The format of a file whose name does not tell (standard input): an SVG

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "util/c_locale.h"
+#include "util/names.h"
 #include "plenum/common.h"
 #include "plenum/design_io.h"
 #include "plenum/drill.h"
@@ -32,18 +33,17 @@ static const struct {
 
 const char *plenum_export_format_to_string(plenum_export_format f)
 {
-	return (unsigned)f < NFORMATS ? formats[f].name : "unknown";
+	return PLENUM_NAME_OF_(formats, f, "unknown");
 }
 
 int plenum_export_format_from_string(plenum_export_format *out, const char *s)
 {
-	for (size_t i = 0; s && i < NFORMATS; i++)
-		if (!strcmp(s, formats[i].name)) {
-			*out = (plenum_export_format)i;
-			return 0;
-		}
-	return plenum_error(PLENUM_EINPUT, "unknown export format '%s': use dxf, excellon, svg or csv",
-	                    s ? s : "");
+	int i = PLENUM_NAME_INDEX_(formats, s, PLENUM_NAME_EXACT);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown export format '%s': use dxf, excellon, svg or csv",
+		                    s ? s : "");
+	*out = (plenum_export_format)i;
+	return 0;
 }
 
 static int ends_with(const char *s, const char *tail)

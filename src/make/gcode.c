@@ -13,6 +13,7 @@
 #include "plenum/drill.h"
 #include "plenum/units.h"
 #include "util/c_locale.h"
+#include "util/names.h"
 
 /* A drill's name for a comment or a message: #40 or 2.5mm. */
 #define DRILL_NAME(code) plenum_drill_name((char[PLENUM_DRILL_NAME_MAX]){0}, PLENUM_DRILL_NAME_MAX, (code))
@@ -27,23 +28,17 @@ static const char *const tool_length_names[] = {"touch-off", "same"};
 static const char *const park_names[] = {"g53", "g30", "work"};
 static const char *const coolant_names[] = {"auto", "none", "mist", "flood"};
 
-/* The index of s in names[0..n), or -1. */
-static int name_index(const char *const *names, int n, const char *s)
-{
-	for (int i = 0; i < n; i++)
-		if (s && !strcasecmp(s, names[i]))
-			return i;
-	return -1;
-}
+/* Typed names match in either case. */
+#define FIND(names, s) PLENUM_NAME_INDEX_(names, s, PLENUM_NAME_ANY_CASE)
 
 const char *plenum_gcode_tool_length_to_string(plenum_gcode_tool_length t)
 {
-	return (unsigned)t < 2 ? tool_length_names[t] : "unknown";
+	return PLENUM_NAME_OF_(tool_length_names, t, "unknown");
 }
 
 int plenum_gcode_tool_length_from_string(plenum_gcode_tool_length *out, const char *s)
 {
-	int i = name_index(tool_length_names, 2, s);
+	int i = FIND(tool_length_names, s);
 	if (i < 0)
 		return plenum_error(PLENUM_EINPUT, "unknown tool length handling '%s'; use touch-off or same",
 		                    s ? s : "");
@@ -53,12 +48,12 @@ int plenum_gcode_tool_length_from_string(plenum_gcode_tool_length *out, const ch
 
 const char *plenum_gcode_park_to_string(plenum_gcode_park p)
 {
-	return (unsigned)p < 3 ? park_names[p] : "unknown";
+	return PLENUM_NAME_OF_(park_names, p, "unknown");
 }
 
 int plenum_gcode_park_from_string(plenum_gcode_park *out, const char *s)
 {
-	int i = name_index(park_names, 3, s);
+	int i = FIND(park_names, s);
 	if (i < 0)
 		return plenum_error(PLENUM_EINPUT, "unknown park '%s'; use g53, g30 or work", s ? s : "");
 	*out = (plenum_gcode_park)i;
@@ -67,16 +62,16 @@ int plenum_gcode_park_from_string(plenum_gcode_park *out, const char *s)
 
 const char *plenum_gcode_coolant_to_string(plenum_gcode_coolant c)
 {
-	return (unsigned)c < 4 ? coolant_names[c] : "unknown";
+	return PLENUM_NAME_OF_(coolant_names, c, "unknown");
 }
 
 int plenum_gcode_coolant_from_string(plenum_gcode_coolant *out, const char *s)
 {
-	int i = name_index(coolant_names, 4, s);
-	if (i < 0 && s && !strcasecmp(s, "m7"))
-		i = PLENUM_GCODE_COOLANT_MIST;
-	if (i < 0 && s && !strcasecmp(s, "m8"))
-		i = PLENUM_GCODE_COOLANT_FLOOD;
+	static const char *const m_codes[] = {[PLENUM_GCODE_COOLANT_MIST] = "m7",
+	                                      [PLENUM_GCODE_COOLANT_FLOOD] = "m8"};
+	int i = FIND(coolant_names, s);
+	if (i < 0)
+		i = FIND(m_codes, s);
 	if (i < 0)
 		return plenum_error(PLENUM_EINPUT, "unknown coolant '%s'; use none, mist (M7) or flood (M8)",
 		                    s ? s : "");
@@ -86,74 +81,72 @@ int plenum_gcode_coolant_from_string(plenum_gcode_coolant *out, const char *s)
 
 const char *plenum_gcode_dialect_to_string(plenum_gcode_dialect d)
 {
-	return (unsigned)d < 3 ? dialect_names[d] : "unknown";
+	return PLENUM_NAME_OF_(dialect_names, d, "unknown");
 }
 
 int plenum_gcode_dialect_from_string(plenum_gcode_dialect *out, const char *s)
 {
-	for (int i = 0; i < 3; i++)
-		if (s && !strcasecmp(s, dialect_names[i])) {
-			*out = (plenum_gcode_dialect)i;
-			return 0;
-		}
-	return plenum_error(PLENUM_EINPUT, "unknown G-code dialect '%s'; use linuxcnc, grbl or generic",
-	                    s ? s : "");
+	int i = FIND(dialect_names, s);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown G-code dialect '%s'; use linuxcnc, grbl or generic",
+		                    s ? s : "");
+	*out = (plenum_gcode_dialect)i;
+	return 0;
 }
 
 const char *plenum_gcode_units_to_string(plenum_gcode_units u)
 {
-	return (unsigned)u < 2 ? units_names[u] : "unknown";
+	return PLENUM_NAME_OF_(units_names, u, "unknown");
 }
 
 int plenum_gcode_units_from_string(plenum_gcode_units *out, const char *s)
 {
-	if (s && !strcasecmp(s, "mm")) {
-		*out = PLENUM_GCODE_MM;
-		return 0;
-	}
-	if (s && (!strcasecmp(s, "in") || !strcasecmp(s, "inch"))) {
-		*out = PLENUM_GCODE_INCH;
-		return 0;
-	}
-	return plenum_error(PLENUM_EINPUT, "unknown program units '%s'; use mm or in", s ? s : "");
+	static const char *const long_names[] = {[PLENUM_GCODE_INCH] = "inch"};
+	int i = FIND(units_names, s);
+	if (i < 0)
+		i = FIND(long_names, s);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown program units '%s'; use mm or in", s ? s : "");
+	*out = (plenum_gcode_units)i;
+	return 0;
 }
 
 const char *plenum_gcode_origin_to_string(plenum_gcode_origin o)
 {
-	return (unsigned)o < 3 ? origin_names[o] : "unknown";
+	return PLENUM_NAME_OF_(origin_names, o, "unknown");
 }
 
 int plenum_gcode_origin_from_string(plenum_gcode_origin *out, const char *s)
 {
-	if (s && (!strcasecmp(s, "center") || !strcasecmp(s, "centre"))) {
-		*out = PLENUM_GCODE_ORIGIN_CENTER;
-		return 0;
-	}
-	if (s && !strcasecmp(s, "corner")) {
-		*out = PLENUM_GCODE_ORIGIN_CORNER;
-		return 0;
-	}
-	return plenum_error(PLENUM_EINPUT, "unknown origin '%s'; use center, corner or X,Y", s ? s : "");
+	/* A point is typed as X,Y (cmd_gcode.c), not by its name. */
+	static const char *const typed[] = {[PLENUM_GCODE_ORIGIN_CENTER] = "center",
+	                                    [PLENUM_GCODE_ORIGIN_CORNER] = "corner"};
+	static const char *const british[] = {[PLENUM_GCODE_ORIGIN_CENTER] = "centre"};
+	int i = FIND(typed, s);
+	if (i < 0)
+		i = FIND(british, s);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown origin '%s'; use center, corner or X,Y", s ? s : "");
+	*out = (plenum_gcode_origin)i;
+	return 0;
 }
 
 const char *plenum_gcode_material_to_string(plenum_gcode_material m)
 {
-	return (unsigned)m < 3 ? material_names[m] : "unknown";
+	return PLENUM_NAME_OF_(material_names, m, "unknown");
 }
 
 int plenum_gcode_material_from_string(plenum_gcode_material *out, const char *s)
 {
-	for (int i = 0; i < 3; i++)
-		if (s && !strcasecmp(s, material_names[i])) {
-			*out = (plenum_gcode_material)i;
-			return 0;
-		}
-	if (s && !strcasecmp(s, "pmma")) {
-		*out = PLENUM_GCODE_MATERIAL_ACRYLIC;
-		return 0;
-	}
-	return plenum_error(PLENUM_EINPUT, "unknown material '%s'; use polycarbonate or acrylic",
-	                    s ? s : "");
+	static const char *const chemical[] = {[PLENUM_GCODE_MATERIAL_ACRYLIC] = "pmma"};
+	int i = FIND(material_names, s);
+	if (i < 0)
+		i = FIND(chemical, s);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown material '%s'; use polycarbonate or acrylic",
+		                    s ? s : "");
+	*out = (plenum_gcode_material)i;
+	return 0;
 }
 
 /* Polycarbonate: Highline Plastics, "Drilling Holes in Polycarbonate Sheet":

@@ -15,6 +15,7 @@
 #include "plenum/random.h"
 #include "plenum/rng.h"
 #include "plenum/units.h"
+#include "util/names.h"
 
 /* Candidates in a row that break the rules before a search counts as
  * stalled: each costs microseconds, so this bounds a hopeless search to a
@@ -48,25 +49,19 @@ static const struct {
 
 const char *plenum_opt_algorithm_to_string(plenum_opt_algorithm a)
 {
-	return (unsigned)a < PLENUM_OPT_ALGORITHMS ? algorithms[a].name : "unknown";
+	return PLENUM_NAME_OF_(algorithms, a, "unknown");
 }
 
+/* In either case, and with '_' for '-': CRS2_LM is crs2-lm. */
 int plenum_opt_algorithm_from_string(plenum_opt_algorithm *out, const char *s)
 {
-	for (int i = 0; s && i < PLENUM_OPT_ALGORITHMS; i++) {
-		const char *a = algorithms[i].name, *b = s;
-		while (*a && *b && (tolower((unsigned char)*b) == *a || (*b == '_' && *a == '-'))) {
-			a++;
-			b++;
-		}
-		if (!*a && !*b) {
-			*out = (plenum_opt_algorithm)i;
-			return 0;
-		}
-	}
-	return plenum_error(PLENUM_EINPUT,
-	                    "unknown algorithm '%s': use isres, crs2-lm, esch, mlsl-lds, sbplx, "
-	                    "cobyla, bobyqa or random", s ? s : "");
+	int i = PLENUM_NAME_INDEX_(algorithms, s, PLENUM_NAME_ANY_CASE | PLENUM_NAME_UNDERSCORE);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT,
+		                    "unknown algorithm '%s': use isres, crs2-lm, esch, mlsl-lds, sbplx, "
+		                    "cobyla, bobyqa or random", s ? s : "");
+	*out = (plenum_opt_algorithm)i;
+	return 0;
 }
 
 const char *plenum_opt_algorithm_describe(plenum_opt_algorithm a)

@@ -8,33 +8,25 @@
 #include "sim/model_internal.h"
 #include "plenum/common.h"
 #include "plenum/drill.h"
+#include "util/names.h"
+
+static const char *const kind_names[] = {[PLENUM_MODEL_PHYSICAL] = "physical",
+                                         [PLENUM_MODEL_PAPER] = "paper",
+                                         [PLENUM_MODEL_DRIVEN] = "driven"};
 
 const char *plenum_model_kind_to_string(plenum_model_kind k)
 {
-	switch (k) {
-	case PLENUM_MODEL_PHYSICAL: return "physical";
-	case PLENUM_MODEL_PAPER: return "paper";
-	case PLENUM_MODEL_DRIVEN: return "driven";
-	}
-	return "unknown";
+	return PLENUM_NAME_OF_(kind_names, k, "unknown");
 }
 
 int plenum_model_kind_from_string(plenum_model_kind *out, const char *s)
 {
-	if (s && !strcmp(s, "physical")) {
-		*out = PLENUM_MODEL_PHYSICAL;
-		return 0;
-	}
-	if (s && !strcmp(s, "paper")) {
-		*out = PLENUM_MODEL_PAPER;
-		return 0;
-	}
-	if (s && !strcmp(s, "driven")) {
-		*out = PLENUM_MODEL_DRIVEN;
-		return 0;
-	}
-	return plenum_error(PLENUM_EINPUT, "unknown model '%s' (expected physical, paper or driven)",
-	                    s ? s : "");
+	int i = PLENUM_NAME_INDEX_(kind_names, s, PLENUM_NAME_EXACT);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown model '%s' (expected physical, paper or driven)",
+		                    s ? s : "");
+	*out = (plenum_model_kind)i;
+	return 0;
 }
 
 const char *plenum_model_kind_integrator(plenum_model_kind k)

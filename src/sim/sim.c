@@ -9,6 +9,7 @@
 #include <string.h>
 #include "sim/sim_internal.h"
 #include "plenum/common.h"
+#include "util/names.h"
 
 const char *plenum_event_kind_to_string(plenum_event_kind k)
 {
@@ -454,10 +455,8 @@ const plenum_integrator *plenum_integrator_at(size_t i)
 
 const plenum_integrator *plenum_integrator_find(const char *name)
 {
-	for (size_t i = 0; name && i < plenum_integrator_count(); i++)
-		if (!strcmp(integrators[i].name, name))
-			return &integrators[i];
-	return NULL;
+	int i = PLENUM_NAME_INDEX_(integrators, name, PLENUM_NAME_EXACT);
+	return i < 0 ? NULL : &integrators[i];
 }
 
 /* ---- the driver ---- */

@@ -14,6 +14,7 @@
 #include "plenum/drill.h"
 #include "plenum/units.h"
 #include "study/study_internal.h"
+#include "util/names.h"
 #include "util/xml.h"
 
 extern const char plenum_study_schema[];
@@ -26,18 +27,17 @@ static const char *const axis_names[PLENUM_STUDY_AXES] = {
 
 const char *plenum_study_axis_to_string(plenum_study_axis a)
 {
-	return (unsigned)a < PLENUM_STUDY_AXES ? axis_names[a] : "unknown";
+	return PLENUM_NAME_OF_(axis_names, a, "unknown");
 }
 
 int plenum_study_axis_from_string(plenum_study_axis *out, const char *s)
 {
-	for (int i = 0; s && i < PLENUM_STUDY_AXES; i++)
-		if (!strcmp(s, axis_names[i])) {
-			*out = (plenum_study_axis)i;
-			return 0;
-		}
-	return plenum_error(PLENUM_EINPUT, "unknown axis '%s': use holes, min-spacing, drills, "
-	                    "array-size, pendulum-length, cone-radius or supply", s ? s : "");
+	int i = PLENUM_NAME_INDEX_(axis_names, s, PLENUM_NAME_EXACT);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown axis '%s': use holes, min-spacing, drills, "
+		                    "array-size, pendulum-length, cone-radius or supply", s ? s : "");
+	*out = (plenum_study_axis)i;
+	return 0;
 }
 
 /* ---- hashing: splitmix64's finaliser (Steele, Lea and Flood 2014), as in rng.c ---- */
@@ -357,7 +357,7 @@ static int read_elements(plenum_study *s, xmlNodePtr root, const char *name, con
 		const char *en = (const char *)n->name;
 		if (!strcmp(en, "axes")) {
 			for (xmlNodePtr a = n->children; a; a = a->next) {
-				plenum_study_axis ax;
+				plenum_study_axis ax = PLENUM_AXIS_HOLES; /* set when the name is an axis */
 				if (!is_ours(a, NULL) || plenum_study_axis_from_string(&ax, (const char *)a->name) < 0)
 					continue;
 				reader ra = {name, a};
@@ -523,7 +523,7 @@ int plenum_study_parse(plenum_study **out, const char *data, size_t len, const c
 	if (rc > 0) {
 		/* An axis' value that the schema refuses is explained in plenum's
 		 * words (the accepted units, the drill table) when its reader can. */
-		plenum_study_axis ax;
+		plenum_study_axis ax = PLENUM_AXIS_HOLES; /* set when the name is an axis */
 		if (cap.node && cap.node->type == XML_ELEMENT_NODE && is_ours(cap.node, NULL) &&
 		    plenum_study_axis_from_string(&ax, (const char *)cap.node->name) == 0) {
 			plenum_study *scratch = study_new();

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "plenum/track.h"
+#include "util/names.h"
 
 #define PI 3.14159265358979323846
 
@@ -19,63 +20,59 @@ static const char *const direction_names[] = {"+y", "-y", "+x", "-x"};
 
 const char *plenum_track_status_to_string(plenum_track_status s)
 {
-	return (unsigned)s < 4 ? status_names[s] : "unknown";
+	return PLENUM_NAME_OF_(status_names, s, "unknown");
 }
 
 int plenum_track_status_from_string(plenum_track_status *out, const char *s)
 {
-	for (int i = 0; i < 4; i++)
-		if (s && !strcmp(s, status_names[i])) {
-			*out = (plenum_track_status)i;
-			return 0;
-		}
-	return plenum_error(PLENUM_EINPUT, "unknown track status '%s' (ok, missing:no-blob, "
-	                    "missing:reflection, missing:edge)", s ? s : "");
+	int i = PLENUM_NAME_INDEX_(status_names, s, PLENUM_NAME_EXACT);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown track status '%s' (ok, missing:no-blob, "
+		                    "missing:reflection, missing:edge)", s ? s : "");
+	*out = (plenum_track_status)i;
+	return 0;
 }
 
 const char *plenum_track_axes_to_string(plenum_track_axes a)
 {
-	return (unsigned)a < 2 ? axes_names[a] : "unknown";
+	return PLENUM_NAME_OF_(axes_names, a, "unknown");
 }
 
 int plenum_track_axes_from_string(plenum_track_axes *out, const char *s)
 {
-	for (int i = 0; i < 2; i++)
-		if (s && !strcmp(s, axes_names[i])) {
-			*out = (plenum_track_axes)i;
-			return 0;
-		}
-	return plenum_error(PLENUM_EINPUT, "unknown axes '%s' (image, plenum)", s ? s : "");
+	int i = PLENUM_NAME_INDEX_(axes_names, s, PLENUM_NAME_EXACT);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown axes '%s' (image, plenum)", s ? s : "");
+	*out = (plenum_track_axes)i;
+	return 0;
 }
 
 const char *plenum_camera_view_to_string(plenum_camera_view v)
 {
-	return (unsigned)v < 2 ? camera_names[v] : "unknown";
+	return PLENUM_NAME_OF_(camera_names, v, "unknown");
 }
 
 int plenum_camera_view_from_string(plenum_camera_view *out, const char *s)
 {
-	for (int i = 0; i < 2; i++)
-		if (s && !strcmp(s, camera_names[i])) {
-			*out = (plenum_camera_view)i;
-			return 0;
-		}
-	return plenum_error(PLENUM_EINPUT, "unknown camera view '%s' (below, above)", s ? s : "");
+	int i = PLENUM_NAME_INDEX_(camera_names, s, PLENUM_NAME_EXACT);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown camera view '%s' (below, above)", s ? s : "");
+	*out = (plenum_camera_view)i;
+	return 0;
 }
 
 const char *plenum_direction_to_string(plenum_direction d)
 {
-	return (unsigned)d < 4 ? direction_names[d] : "unknown";
+	return PLENUM_NAME_OF_(direction_names, d, "unknown");
 }
 
 int plenum_direction_from_string(plenum_direction *out, const char *s)
 {
-	for (int i = 0; i < 4; i++)
-		if (s && !strcmp(s, direction_names[i])) {
-			*out = (plenum_direction)i;
-			return 0;
-		}
-	return plenum_error(PLENUM_EINPUT, "unknown direction '%s' (+y, -y, +x, -x)", s ? s : "");
+	int i = PLENUM_NAME_INDEX_(direction_names, s, PLENUM_NAME_EXACT);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown direction '%s' (+y, -y, +x, -x)", s ? s : "");
+	*out = (plenum_direction)i;
+	return 0;
 }
 
 /* ---- the per-frame engine ---- */
