@@ -1412,8 +1412,10 @@ done:
 	return rc;
 }
 
-int plenum_gcode_write(plenum_buf *out, const plenum_design *d,
-                       const plenum_gcode_options *opts, plenum_gcode_plan *plan)
+/* Plans the job and writes it as one program (split 0) or as program part
+ * of one per tool (split 1), handing the plan to the caller when asked. */
+static int write_job(plenum_buf *out, const plenum_design *d, const plenum_gcode_options *opts,
+                     int split, size_t part, plenum_gcode_plan *plan)
 {
 	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
 	plenum_gcode_plan p = PLENUM_GCODE_PLAN_INIT;
@@ -1424,14 +1426,19 @@ int plenum_gcode_write(plenum_buf *out, const plenum_design *d,
 	int rc = plenum_gcode_plan_make(&p, d, &o);
 	if (rc < 0)
 		goto done;
-	if (!plenum_gcode_one_program(&p, &o)) {
+	if (!split && !plenum_gcode_one_program(&p, &o)) {
 		rc = plenum_error(PLENUM_EINPUT,
 		                  "%zu drills with a touch-off each cannot be one program: neither LinuxCNC "
 		                  "nor GRBL lets you set Z0 while a program is paused; write one program "
 		                  "per tool, or set every drill at the same stick-out", p.ntools);
 		goto done;
 	}
-	if ((rc = write_program(out, d, &o, &p, 0, p.ntools, 0)) < 0)
+	if (split && part >= p.nparts) {
+		rc = plenum_error(PLENUM_EINPUT, "program %zu of a job of %zu programs", part + 1, p.nparts);
+		goto done;
+	}
+	size_t t0 = split ? part : 0, t1 = split ? part + 1 : p.ntools;
+	if ((rc = write_program(out, d, &o, &p, t0, t1, split)) < 0)
 		goto done;
 	if (plan) {
 		*plan = p;
@@ -1443,33 +1450,17 @@ done:
 	return rc;
 }
 
+int plenum_gcode_write(plenum_buf *out, const plenum_design *d,
+                       const plenum_gcode_options *opts, plenum_gcode_plan *plan)
+{
+	return write_job(out, d, opts, 0, 0, plan);
+}
+
 int plenum_gcode_write_part(plenum_buf *out, const plenum_design *d,
                             const plenum_gcode_options *opts, size_t part,
                             plenum_gcode_plan *plan)
 {
-	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
-	plenum_gcode_plan p = PLENUM_GCODE_PLAN_INIT;
-	if (opts)
-		o = *opts;
-	if (plan)
-		*plan = p;
-	int rc = plenum_gcode_plan_make(&p, d, &o);
-	if (rc < 0)
-		goto done;
-	if (part >= p.nparts) {
-		rc = plenum_error(PLENUM_EINPUT, "program %zu of a job of %zu programs", part + 1, p.nparts);
-		goto done;
-	}
-	if ((rc = write_program(out, d, &o, &p, part, part + 1, 1)) < 0)
-		goto done;
-	if (plan) {
-		*plan = p;
-		p.tools = NULL;
-		p.order = NULL;
-	}
-done:
-	plenum_gcode_plan_free(&p);
-	return rc;
+	return write_job(out, d, opts, 1, part, plan);
 }
 
 int plenum_gcode_tool_table(plenum_buf *out, const plenum_gcode_plan *plan,
