@@ -21,38 +21,16 @@ static plenum_xml_schema_ schema = PLENUM_XML_SCHEMA_("design", plenum_design_sc
 
 /* ---- reading ---- */
 
-typedef struct {
-	const char *file;
-	xmlNodePtr node;
-} reader;
+typedef plenum_xml_at_ reader;
 
 static int node_line(xmlNodePtr n)
 {
 	return (int)xmlGetLineNo(n);
 }
 
-static int fail_at(const reader *r, const char *attr, const char *fmt, const char *detail)
-{
-	(void)fmt;
-	return plenum_error(PLENUM_EINPUT, "%s:%d: element '%s': attribute '%s': %s", r->file,
-	                    node_line(r->node), (const char *)r->node->name, attr, detail);
-}
-
-/* Reads attribute attr as quantity q into *out when present.  Returns 0 when
- * absent or read, PLENUM_EINPUT otherwise. */
 static int read_qty(const reader *r, const char *attr, plenum_quantity q, double *out)
 {
-	xmlChar *v = xmlGetNoNsProp(r->node, (const xmlChar *)attr);
-	if (!v)
-		return 0;
-	int rc = plenum_parse_quantity(out, (const char *)v, q);
-	xmlFree(v);
-	if (rc < 0) {
-		char msg[1024];
-		snprintf(msg, sizeof msg, "%s", plenum_error_message());
-		return fail_at(r, attr, NULL, msg);
-	}
-	return 0;
+	return plenum_xml_attr_qty_(r, attr, q, out);
 }
 
 static int read_number(const reader *r, const char *attr, double *out)
@@ -62,12 +40,7 @@ static int read_number(const reader *r, const char *attr, double *out)
 		return 0;
 	int rc = plenum_parse_number(out, (const char *)v);
 	xmlFree(v);
-	if (rc < 0) {
-		char msg[1024];
-		snprintf(msg, sizeof msg, "%s", plenum_error_message());
-		return fail_at(r, attr, NULL, msg);
-	}
-	return 0;
+	return rc < 0 ? plenum_xml_attr_restate_(r, attr) : 0;
 }
 
 /* rod-mass, or when it is absent the default share of the mass just read. */
@@ -93,7 +66,7 @@ static int read_uint(const reader *r, const char *attr, unsigned long long max,
 	if (rc < 0 || *out > max) {
 		char msg[128];
 		snprintf(msg, sizeof msg, "expected a whole number from 0 to %llu", max);
-		return fail_at(r, attr, NULL, msg);
+		return plenum_xml_attr_error_(r, attr, msg);
 	}
 	return 0;
 }
@@ -114,7 +87,7 @@ static int read_text(const reader *r, const char *attr, char *out, size_t n)
 		char msg[128];
 		snprintf(msg, sizeof msg, "must be at most %zu characters with no control characters",
 		         n - 1);
-		return fail_at(r, attr, NULL, msg);
+		return plenum_xml_attr_error_(r, attr, msg);
 	}
 	return 0;
 }
@@ -126,12 +99,7 @@ static int read_drill(const reader *r, const char *attr, int *out)
 		return 0;
 	int rc = plenum_drill_parse(out, (const char *)v);
 	xmlFree(v);
-	if (rc < 0) {
-		char msg[1024];
-		snprintf(msg, sizeof msg, "%s", plenum_error_message());
-		return fail_at(r, attr, NULL, msg);
-	}
-	return 0;
+	return rc < 0 ? plenum_xml_attr_restate_(r, attr) : 0;
 }
 
 static int read_drill_list(const reader *r, plenum_drill_set *out)
@@ -141,12 +109,7 @@ static int read_drill_list(const reader *r, plenum_drill_set *out)
 		return 0;
 	int rc = plenum_drill_set_parse(out, (const char *)v);
 	xmlFree(v);
-	if (rc < 0) {
-		char msg[1024];
-		snprintf(msg, sizeof msg, "%s", plenum_error_message());
-		return fail_at(r, "drills", NULL, msg);
-	}
-	return 0;
+	return rc < 0 ? plenum_xml_attr_restate_(r, "drills") : 0;
 }
 
 static int is_ours(xmlNodePtr n, const char *name)
@@ -179,9 +142,9 @@ static int read_element(const reader *r, plenum_design *d)
 			rc = plenum_region_shape_from_string(&d->region.shape, (const char *)shape);
 			xmlFree(shape);
 			if (rc < 0) {
-				char msg[512];
+				char msg[512]; /* the value is quoted: at most this much of it */
 				snprintf(msg, sizeof msg, "%s", plenum_error_message());
-				return fail_at(r, "shape", NULL, msg);
+				return plenum_xml_attr_error_(r, "shape", msg);
 			}
 		}
 		if ((rc = read_qty(r, "width", PLENUM_QTY_LENGTH, &d->region.width)) < 0 ||
@@ -208,9 +171,9 @@ static int read_element(const reader *r, plenum_design *d)
 			rc = plenum_supply_from_string(&d->air.supply, (const char *)supply);
 			xmlFree(supply);
 			if (rc < 0) {
-				char msg[512];
+				char msg[512]; /* the value is quoted: at most this much of it */
 				snprintf(msg, sizeof msg, "%s", plenum_error_message());
-				return fail_at(r, "supply", NULL, msg);
+				return plenum_xml_attr_error_(r, "supply", msg);
 			}
 		}
 		if ((rc = read_qty(r, "plenum-pressure", PLENUM_QTY_PRESSURE, &d->air.plenum_pressure)) < 0 ||
@@ -261,7 +224,7 @@ static int read_element(const reader *r, plenum_design *d)
 		    (rc = read_drill(r, "drill", &drill)) < 0)
 			return rc;
 		if (id == 0)
-			return fail_at(r, "id", NULL, "hole ids must be positive whole numbers");
+			return plenum_xml_attr_error_(r, "id", "hole ids must be positive whole numbers");
 		return plenum_design_add_hole(d, (int)id, x, y, drill);
 	}
 	return 0;

@@ -78,15 +78,11 @@ static plenum_xml_schema_ schema = PLENUM_XML_SCHEMA_("study", plenum_study_sche
 
 /* ---- reading ---- */
 
-typedef struct {
-	const char *file;
-	xmlNodePtr node;
-} reader;
+typedef plenum_xml_at_ reader;
 
 static int at(const reader *r, const char *attr, const char *detail)
 {
-	return plenum_error(PLENUM_EINPUT, "%s:%ld: element '%s': attribute '%s': %s", r->file,
-	                    xmlGetLineNo(r->node), (const char *)r->node->name, attr, detail);
+	return plenum_xml_attr_error_(r, attr, detail);
 }
 
 static int is_ours(xmlNodePtr n, const char *name)
@@ -117,17 +113,7 @@ static int read_count(const reader *r, const char *attr, unsigned long long lo,
 
 static int read_qty(const reader *r, const char *attr, plenum_quantity q, double *out)
 {
-	xmlChar *v = xmlGetNoNsProp(r->node, (const xmlChar *)attr);
-	if (!v)
-		return 0;
-	int rc = plenum_parse_quantity(out, (const char *)v, q);
-	xmlFree(v);
-	if (rc < 0) {
-		char msg[1024];
-		snprintf(msg, sizeof msg, "%s", plenum_error_message());
-		return at(r, attr, msg);
-	}
-	return 0;
+	return plenum_xml_attr_qty_(r, attr, q, out);
 }
 
 /* Applies value v of axis a to design d. */
@@ -249,9 +235,7 @@ static int read_axis(const reader *r, plenum_study *s, plenum_study_axis a)
 		p = e;
 		plenum_study_value_ *val = &ax->values[ax->n];
 		if (parse_value(val, a, tok) < 0) {
-			char msg[1024];
-			snprintf(msg, sizeof msg, "%s", plenum_error_message());
-			rc = at(r, "values", msg);
+			rc = plenum_xml_attr_restate_(r, "values");
 			goto done;
 		}
 		for (size_t k = 0; k < ax->n; k++)
@@ -303,11 +287,8 @@ static int read_base(const reader *r, plenum_study *s, const char *dir,
 	xmlFree(v);
 	plenum_design_free(&s->base);
 	int rc = plenum_design_load(&s->base, path, NULL);
-	if (rc < 0) {
-		char msg[1024];
-		snprintf(msg, sizeof msg, "%s", plenum_error_message());
-		return at(r, "design", msg);
-	}
+	if (rc < 0)
+		return plenum_xml_attr_restate_(r, "design");
 	plenum_violations viol = PLENUM_VIOLATIONS_INIT;
 	plenum_design scratch;
 	plenum_design_init(&scratch);

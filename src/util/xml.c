@@ -12,6 +12,7 @@
 #include <libxml/xmlschemas.h>
 #include <libxml/xmlerror.h>
 #include "plenum/common.h"
+#include "plenum/units.h"
 #include "util/xml.h"
 
 /* ---- hardening ---- */
@@ -188,6 +189,31 @@ int plenum_xml_validate_(plenum_xml_schema_ *schema, xmlDocPtr doc, plenum_xml_c
 	xmlSetStructuredErrorFunc(NULL, NULL);
 	xmlSchemaFreeValidCtxt(vc);
 	return bad;
+}
+
+/* ---- attributes ---- */
+
+int plenum_xml_attr_error_(const plenum_xml_at_ *r, const char *attr, const char *detail)
+{
+	return plenum_error(PLENUM_EINPUT, "%s:%ld: element '%s': attribute '%s': %s", r->file,
+	                    xmlGetLineNo(r->node), (const char *)r->node->name, attr, detail);
+}
+
+int plenum_xml_attr_restate_(const plenum_xml_at_ *r, const char *attr)
+{
+	char msg[1024];
+	snprintf(msg, sizeof msg, "%s", plenum_error_message());
+	return plenum_xml_attr_error_(r, attr, msg);
+}
+
+int plenum_xml_attr_qty_(const plenum_xml_at_ *r, const char *attr, plenum_quantity q, double *out)
+{
+	xmlChar *v = xmlGetNoNsProp(r->node, (const xmlChar *)attr);
+	if (!v)
+		return 0;
+	int rc = plenum_parse_quantity(out, (const char *)v, q);
+	xmlFree(v);
+	return rc < 0 ? plenum_xml_attr_restate_(r, attr) : 0;
 }
 
 /* ---- writing ---- */

@@ -10,6 +10,7 @@
 #include <libxml/xmlschemas.h>
 #include <libxml/xmlerror.h>
 #include "plenum/common.h"
+#include "plenum/units.h"
 #include "plenum/xml.h"
 
 /* The first error libxml2 reports while parsing or validating. */
@@ -61,6 +62,20 @@ int plenum_xml_validate_(plenum_xml_schema_ *schema, xmlDocPtr doc, plenum_xml_c
 /* Copies libxml2's message msg into out (n bytes) with the {namespace}
  * before element names dropped: plain names read better. */
 void plenum_xml_plain_names_(char *out, size_t n, const char *msg);
+
+/* The element a reader is at, and the file it is in, for messages. */
+typedef struct {
+	const char *file;
+	xmlNodePtr node;
+} plenum_xml_at_;
+/* PLENUM_EINPUT saying "FILE:LINE: element 'E': attribute 'A': DETAIL". */
+int plenum_xml_attr_error_(const plenum_xml_at_ *r, const char *attr, const char *detail);
+/* The last error said again, as above, at attribute attr: for a value
+ * whose own reader has explained what is wrong with it. */
+int plenum_xml_attr_restate_(const plenum_xml_at_ *r, const char *attr);
+/* Reads attribute attr as quantity q (units.h) into *out when present: 0
+ * when absent or read, PLENUM_EINPUT naming the place otherwise. */
+int plenum_xml_attr_qty_(const plenum_xml_at_ *r, const char *attr, plenum_quantity q, double *out);
 
 /* Appends s to b with &, <, > and " escaped for XML text and attributes;
  * 0, or negative when out of memory. */
