@@ -42,7 +42,7 @@ typedef struct {
 	size_t len;
 	size_t cap;
 } plenum_buf;
-#define PLENUM_BUF_INIT {NULL, 0, 0}
+#define PLENUM_BUF_INIT {.data = NULL, .len = 0, .cap = 0}
 
 int plenum_buf_append(plenum_buf *b, const void *data, size_t len);
 int plenum_buf_puts(plenum_buf *b, const char *s);

@@ -178,7 +178,7 @@ typedef struct {
 	plenum_violation *items;
 	size_t dropped; /* further violations found but not stored */
 } plenum_violations;
-#define PLENUM_VIOLATIONS_INIT {0, 0, NULL, 0}
+#define PLENUM_VIOLATIONS_INIT {.count = 0, .cap = 0, .items = NULL, .dropped = 0}
 #define PLENUM_VIOLATIONS_MAX 10000 /* entries stored; the rest are counted */
 
 /* Checks every rule and appends one entry per violation to out (which the

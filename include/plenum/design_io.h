@@ -42,7 +42,9 @@ typedef struct {
 	plenum_warn_fn warn;    /* called for each warning, may be NULL */
 	void *payload;
 } plenum_load_options;
-#define PLENUM_LOAD_OPTIONS_INIT {PLENUM_FORMAT_AUTO, NULL, 0, 0.0, 0.0, NULL, NULL}
+#define PLENUM_LOAD_OPTIONS_INIT                                                        \
+	{.format = PLENUM_FORMAT_AUTO, .base = NULL, .has_svg_origin = 0, .svg_origin_x = 0.0, \
+	 .svg_origin_y = 0.0, .warn = NULL, .payload = NULL}
 
 /* Reads a design from path ("-" for standard input, which needs a format).
  * out is initialised here; the caller frees it with plenum_design_free even

@@ -32,7 +32,9 @@ typedef struct {
 	uint8_t *inside;  /* side*side: 1 for a reachable cell */
 	size_t cap;
 } plenum_coverage;
-#define PLENUM_COVERAGE_INIT {0.0, 0.0, 0, 0, 0, 0, NULL, NULL, 0}
+#define PLENUM_COVERAGE_INIT                                                           \
+	{.cell = 0.0, .radius = 0.0, .side = 0, .reachable = 0, .visited = 0, .samples = 0, \
+	 .counts = NULL, .inside = NULL, .cap = 0}
 
 /* (Re)starts c for a disc of radius radius (m) in cells of side cell (m),
  * reusing its memory.  Refuses more than 16 million cells. */
@@ -101,7 +103,7 @@ typedef struct {
 	double *frequency; /* Hz */
 	double *power;     /* squared magnitude of the DFT, (m)^2 */
 } plenum_spectrum;
-#define PLENUM_SPECTRUM_INIT {0, NULL, NULL}
+#define PLENUM_SPECTRUM_INIT {.n = 0, .frequency = NULL, .power = NULL}
 int plenum_spectrum_compute(plenum_spectrum *out, const double *v, size_t n, double dt);
 void plenum_spectrum_free(plenum_spectrum *s);
 /* The period (s) of the strongest bin above zero frequency, refined by a
@@ -118,7 +120,9 @@ typedef struct {
 	size_t total;     /* samples counted (inside the range) */
 	double mean, sd;  /* of all samples: the normal fit (maximum likelihood) */
 } plenum_histogram;
-#define PLENUM_HISTOGRAM_INIT {0, 0.0, 0.0, 0.0, NULL, 0, 0.0, 0.0}
+#define PLENUM_HISTOGRAM_INIT                                                        \
+	{.bins = 0, .lo = 0.0, .hi = 0.0, .width = 0.0, .counts = NULL, .total = 0,      \
+	 .mean = 0.0, .sd = 0.0}
 /* Bins n samples into bins bins over [lo, hi]; lo == hi means the samples'
  * own range.  The caller frees it with plenum_histogram_free. */
 int plenum_histogram_compute(plenum_histogram *out, const double *v, size_t n, size_t bins,

@@ -117,9 +117,11 @@ typedef struct {
 	void *payload;
 } plenum_opt_options;
 #define PLENUM_OPT_EVALUATIONS 2000
-#define PLENUM_OPT_OPTIONS_INIT                                                       \
-	{PLENUM_OPT_DEFAULT, PLENUM_OPT_SBPLX, 0, PLENUM_OPT_EVALUATIONS, 0, 1, 0.3, 0, \
-	 PLENUM_EVAL_OPTIONS_INIT, 0, 1, NULL, NULL}
+#define PLENUM_OPT_OPTIONS_INIT                                                         \
+	{.algorithm = PLENUM_OPT_DEFAULT, .local = PLENUM_OPT_SBPLX, .count = 0,            \
+	 .evaluations = PLENUM_OPT_EVALUATIONS, .evaluations_done = 0, .seed = 1,           \
+	 .polish_fraction = 0.3, .population = 0, .eval = PLENUM_EVAL_OPTIONS_INIT,         \
+	 .search_stream = 0, .held_out_stream = 1, .progress = NULL, .payload = NULL}
 
 typedef struct {
 	long evaluations;       /* in all, earlier ones included */

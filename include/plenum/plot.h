@@ -95,9 +95,11 @@ typedef struct {
 	/* set by plenum_axes_begin */
 	double fx0, fy0, fw, fh;         /* pt: the frame actually used */
 } plenum_axes;
-#define PLENUM_AXES_INIT                                                                        \
-	{72.0, 54.0, 432.0, 288.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, NULL, NULL, NULL, 0, 1, 0.0, 0.0, \
-	 0.0, 0.0}
+#define PLENUM_AXES_INIT                                                               \
+	{.left = 72.0, .top = 54.0, .width = 432.0, .height = 288.0, .x0 = 0.0, .x1 = 0.0, \
+	 .y0 = 0.0, .y1 = 0.0, .xscale = 1.0, .yscale = 1.0, .title = NULL,              \
+	 .xlabel = NULL, .ylabel = NULL, .equal = 0, .grid = 1, .fx0 = 0.0, .fy0 = 0.0,   \
+	 .fw = 0.0, .fh = 0.0}
 
 /* Widens the data range to take in n points (x, y times the scales); an
  * empty range starts from the first point.  NULL x or y leaves that axis. */

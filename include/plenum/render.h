@@ -133,7 +133,10 @@ typedef struct {
 	int rows, cols;      /* tile grid; 0 when not tiled */
 	double overlap;      /* m, width of an overlap band between tiles */
 } plenum_template_plan;
-#define PLENUM_TEMPLATE_PLAN_INIT {0, NULL, 0, NULL, 0, NULL, 0, NULL, NULL, 0, 0, 0.0}
+#define PLENUM_TEMPLATE_PLAN_INIT                                                    \
+	{.npages = 0, .pages = NULL, .nrulers = 0, .rulers = NULL, .nmarks = 0,         \
+	 .marks = NULL, .nholes = 0, .hole_page = NULL, .hole_number = NULL, .rows = 0, \
+	 .cols = 0, .overlap = 0.0}
 
 /* Lays the template out: pages, tiles, rulers, registration marks and the
  * drilling order.  out is initialised here; free it with

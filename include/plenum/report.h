@@ -47,7 +47,9 @@ typedef struct {
 	double *t;         /* s */
 	double *x, *y, *r; /* offset from the rest position and distance from it */
 } plenum_tracked_run;
-#define PLENUM_TRACKED_RUN_INIT {0, 0, 0, 0, 0.0, NULL, NULL, NULL, NULL, NULL}
+#define PLENUM_TRACKED_RUN_INIT                                                       \
+	{.n = 0, .rows = 0, .missing = 0, .metric = 0, .interval = 0.0, .frame = NULL,   \
+	 .t = NULL, .x = NULL, .y = NULL, .r = NULL}
 
 /* Parses the CSV (or TSV) of `plenum track`: a header naming at least
  * frame, t, x_px, y_px, r_px and status, then one row per frame; a row
@@ -87,9 +89,12 @@ typedef struct {
 	const char *design_path; /* shown in the summary, may be NULL */
 	const char *track_path;  /* shown in the summary, may be NULL */
 } plenum_report_options;
-#define PLENUM_REPORT_OPTIONS_INIT                                                       \
-	{PLENUM_EVAL_SEED, PLENUM_EVAL_RELEASES, 1000.0, 100000.0, 50.0, 0.05, 60.0, 1e-7, \
-	 0.01, 0.0, PLENUM_MODEL_PHYSICAL, 0, PLENUM_PAPER_LETTER, -1, NULL, NULL}
+#define PLENUM_REPORT_OPTIONS_INIT                                                     \
+	{.seed = PLENUM_EVAL_SEED, .releases = PLENUM_EVAL_RELEASES, .duration = 1000.0,   \
+	 .long_duration = 100000.0, .long_sample = 50.0, .step_sample = 0.05,              \
+	 .butterfly = 60.0, .offset = 1e-7, .diverge = 0.01, .dt = 0.0,                   \
+	 .model = PLENUM_MODEL_PHYSICAL, .threads = 0, .paper = PLENUM_PAPER_LETTER,       \
+	 .source_date_epoch = -1, .design_path = NULL, .track_path = NULL}
 
 typedef struct plenum_report plenum_report;
 

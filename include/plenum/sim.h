@@ -111,7 +111,9 @@ typedef struct {
 	double *vx, *vy; /* m/s */
 	double *energy; /* J */
 } plenum_trajectory;
-#define PLENUM_TRAJECTORY_INIT {0, 0, NULL, NULL, NULL, NULL, NULL, NULL}
+#define PLENUM_TRAJECTORY_INIT                                                       \
+	{.n = 0, .cap = 0, .t = NULL, .x = NULL, .y = NULL, .vx = NULL, .vy = NULL,      \
+	 .energy = NULL}
 void plenum_trajectory_free(plenum_trajectory *t);
 /* Radial distance |r| (m) of sample i. */
 double plenum_trajectory_r(const plenum_trajectory *t, size_t i);
@@ -120,7 +122,7 @@ typedef struct {
 	size_t n, cap;
 	plenum_event *items;
 } plenum_events;
-#define PLENUM_EVENTS_INIT {0, 0, NULL}
+#define PLENUM_EVENTS_INIT {.n = 0, .cap = 0, .items = NULL}
 void plenum_events_free(plenum_events *e);
 
 typedef struct {
@@ -133,7 +135,9 @@ typedef struct {
 	plenum_observer_fn observer; /* called at each sample as well, may be NULL */
 	void *payload;
 } plenum_run_options;
-#define PLENUM_RUN_OPTIONS_INIT {NULL, 0.0, 100.0, 0.0, 0.0, 0.0, 0.0, 0.0, NULL, NULL}
+#define PLENUM_RUN_OPTIONS_INIT                                                      \
+	{.integrator = NULL, .dt = 0.0, .duration = 100.0, .sample = 0.0, .x0 = 0.0,     \
+	 .y0 = 0.0, .vx0 = 0.0, .vy0 = 0.0, .observer = NULL, .payload = NULL}
 
 /* Simulates one trajectory.  traj (may be NULL) gets every sample, events
  * (may be NULL) every cone entry and exit.  Both are reset first; the

@@ -48,7 +48,7 @@ typedef struct {
 	uint16_t *pixels;  /* width * height samples, row by row from the top */
 	size_t cap;        /* samples allocated */
 } plenum_image;
-#define PLENUM_IMAGE_INIT {0, 0, 0, NULL, 0}
+#define PLENUM_IMAGE_INIT {.width = 0, .height = 0, .maxval = 0, .pixels = NULL, .cap = 0}
 
 /* Sizes pixels for width x height (contents undefined). */
 int plenum_image_resize(plenum_image *img, size_t width, size_t height, unsigned maxval);
@@ -61,7 +61,7 @@ typedef struct {
 	size_t max_height; /* pixels, 16384 */
 	size_t max_pixels; /* width * height, 2^25 (8K video is 7680 x 4320) */
 } plenum_pgm_limits;
-#define PLENUM_PGM_LIMITS_INIT {16384, 16384, (size_t)1 << 25}
+#define PLENUM_PGM_LIMITS_INIT {.max_width = 16384, .max_height = 16384, .max_pixels = (size_t)1 << 25}
 
 /* Reads the next image of a stream of concatenated PGM images (what
  * `ffmpeg -f image2pipe -c:v pgm -` writes; a single .pgm file is a stream of
@@ -101,7 +101,9 @@ typedef struct {
 	size_t roi_x, roi_y;     /* pixels, top-left corner of the region searched, 0 */
 	size_t roi_w, roi_h;     /* pixels; 0 = the whole frame (default) */
 } plenum_track_options;
-#define PLENUM_TRACK_OPTIONS_INIT {0, 5, 0.5, 3, 32, 0, 0, 0, 0}
+#define PLENUM_TRACK_OPTIONS_INIT                                                      \
+	{.threshold = 0, .threshold_sigmas = 5, .reflection_ratio = 0.5, .min_area = 3,   \
+	 .tile = 32, .roi_x = 0, .roi_y = 0, .roi_w = 0, .roi_h = 0}
 
 /* What one frame gave.  Positions are image coordinates. */
 typedef struct {
@@ -166,9 +168,10 @@ typedef struct {
 	plenum_camera_view camera; /* PLENUM_CAMERA_BELOW, with PLENUM_AXES_PLENUM */
 	plenum_direction top;   /* where the picture's top edge points, PLENUM_DIR_PLUS_Y */
 } plenum_track_series_options;
-#define PLENUM_TRACK_SERIES_OPTIONS_INIT \
-	{PLENUM_TRACK_OPTIONS_INIT, 0.5, 0, PLENUM_REST_MEAN, 0, 0, 0, 0, \
-	 PLENUM_AXES_IMAGE, PLENUM_CAMERA_BELOW, PLENUM_DIR_PLUS_Y}
+#define PLENUM_TRACK_SERIES_OPTIONS_INIT                                                \
+	{.frame = PLENUM_TRACK_OPTIONS_INIT, .interval = 0.5, .skip = 0,                   \
+	 .rest = PLENUM_REST_MEAN, .rest_x = 0, .rest_y = 0, .rest_frames = 0, .scale = 0, \
+	 .axes = PLENUM_AXES_IMAGE, .camera = PLENUM_CAMERA_BELOW, .top = PLENUM_DIR_PLUS_Y}
 
 /* One frame of a run. */
 typedef struct {
