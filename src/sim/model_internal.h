@@ -132,6 +132,27 @@ static inline int plenum_model_jet_driven_(const plenum_model *m, size_t j, doub
 	return d2 < m->rc2;
 }
 
+/* Hole j's part of the physical model's acceleration at (x, y): when the
+ * tip lies under its cone, its push is added to (*sx, *sy), its key to *s
+ * and its squared distance kept in *mn if it is the least.  Inlined into
+ * both loops below, so that they add in the same order (bit-identical). */
+static inline void plenum_model_jet_(const plenum_model *m, size_t j, double x, double y,
+                                     double *sx, double *sy, uint64_t *s, double *mn)
+{
+	double dx = x - m->hx[j];
+	double dy = y - m->hy[j];
+	double d2 = dx * dx + dy * dy;
+	if (d2 < m->rc2) {
+		*s += m->key[j];
+		*mn = d2 < *mn ? d2 : *mn;
+		if (d2 > 0.0) {
+			double f = m->ha[j] / sqrt(d2);
+			*sx += f * dx;
+			*sy += f * dy;
+		}
+	}
+}
+
 /* The position-dependent acceleration and the membership signature (the sum
  * of the keys of the holes whose cone covers the point) through every hole:
  * the plain scalar reference. */
@@ -140,20 +161,8 @@ static inline void plenum_model_accel_all(const plenum_model *m, double x, doubl
 {
 	double sx = 0.0, sy = 0.0, mn = m->rc2;
 	uint64_t s = 0;
-	for (size_t j = 0; j < m->n; j++) {
-		double dx = x - m->hx[j];
-		double dy = y - m->hy[j];
-		double d2 = dx * dx + dy * dy;
-		if (d2 < m->rc2) {
-			s += m->key[j];
-			mn = d2 < mn ? d2 : mn;
-			if (d2 > 0.0) {
-				double f = m->ha[j] / sqrt(d2);
-				sx += f * dx;
-				sy += f * dy;
-			}
-		}
-	}
+	for (size_t j = 0; j < m->n; j++)
+		plenum_model_jet_(m, j, x, y, &sx, &sy, &s, &mn);
 	*ax = sx - m->w2 * x;
 	*ay = sy - m->w2 * y;
 	*sig = s;
@@ -170,21 +179,8 @@ static inline void plenum_model_accel_grid(const plenum_model *m, double x, doub
 	const uint32_t *list = plenum_model_cell(m, x, y, &cnt);
 	double sx = 0.0, sy = 0.0, mn = m->rc2;
 	uint64_t s = 0;
-	for (uint32_t i = 0; i < cnt; i++) {
-		uint32_t j = list[i];
-		double dx = x - m->hx[j];
-		double dy = y - m->hy[j];
-		double d2 = dx * dx + dy * dy;
-		if (d2 < m->rc2) {
-			s += m->key[j];
-			mn = d2 < mn ? d2 : mn;
-			if (d2 > 0.0) {
-				double f = m->ha[j] / sqrt(d2);
-				sx += f * dx;
-				sy += f * dy;
-			}
-		}
-	}
+	for (uint32_t i = 0; i < cnt; i++)
+		plenum_model_jet_(m, list[i], x, y, &sx, &sy, &s, &mn);
 	*ax = sx - m->w2 * x;
 	*ay = sy - m->w2 * y;
 	*sig = s;
