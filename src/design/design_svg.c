@@ -1477,7 +1477,8 @@ int plenum_design_parse_svg(plenum_design *out, const char *data, size_t len,
 	svg_reader r = {0};
 	r.file = name;
 	r.opts = opts;
-	static const plenum_xml_read_options_ read = {"an SVG drawing", start_element, 1};
+	static const plenum_xml_read_options_ read = {
+		.what = "an SVG drawing", .start_element = start_element, .big_lines = 1};
 	xmlDocPtr doc = NULL;
 	xmlNodePtr design = NULL;
 	int rc = plenum_xml_read_(&doc, data, len, name, &read);

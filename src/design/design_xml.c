@@ -254,7 +254,7 @@ int plenum_design_parse_xml(plenum_design *out, const char *data, size_t len,
 {
 	(void)opts;
 	plenum_design_init(out);
-	static const plenum_xml_read_options_ read = {"a design", NULL, 0};
+	static const plenum_xml_read_options_ read = {.what = "a design"};
 	xmlDocPtr doc = NULL;
 	plenum_xml_capture_ cap;
 	int rc = plenum_xml_read_(&doc, data, len, name, &read);

@@ -2,7 +2,7 @@
  * against designs/plenum-study.xsd, compiled into the library), their cells,
  * the seeds derived from a cell's values and the fingerprint a finished
  * cell's file records.  Specs are hostile input exactly as designs are
- * (src/design_xml.c): no DOCTYPE, no network, no external resources. */
+ * (src/util/xml.c reads both): no DOCTYPE, no network, no external resources. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -471,7 +471,7 @@ static plenum_study *study_new(void)
 int plenum_study_parse(plenum_study **out, const char *data, size_t len, const char *name,
                        const char *dir, const plenum_study_load_options *opts)
 {
-	static const plenum_xml_read_options_ read = {"a study", NULL, 0};
+	static const plenum_xml_read_options_ read = {.what = "a study"};
 	plenum_study *s = NULL;
 	xmlDocPtr doc = NULL;
 	plenum_xml_capture_ cap;
