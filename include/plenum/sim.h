@@ -126,7 +126,7 @@ typedef struct {
 	size_t n, cap;
 	plenum_event *items;
 } plenum_events;
-#define PLENUM_EVENTS_INIT {0, 0, NULL}
+#define PLENUM_EVENTS_INIT {.n = 0, .cap = 0, .items = NULL}
 void plenum_events_free(plenum_events *e);
 
 typedef struct {
@@ -139,7 +139,9 @@ typedef struct {
 	plenum_observer_fn observer; /* called at each sample as well, may be NULL */
 	void *payload;
 } plenum_run_options;
-#define PLENUM_RUN_OPTIONS_INIT {NULL, 0.0, 100.0, 0.0, 0.0, 0.0, 0.0, 0.0, NULL, NULL}
+#define PLENUM_RUN_OPTIONS_INIT                                                      \
+	{.integrator = NULL, .dt = 0.0, .duration = 100.0, .sample = 0.0, .x0 = 0.0,     \
+	 .y0 = 0.0, .vx0 = 0.0, .vy0 = 0.0, .observer = NULL, .payload = NULL}
 
 /* Simulates one trajectory.  traj (may be NULL) gets every sample, events
  * (may be NULL) every cone entry and exit.  Both are reset first; the

@@ -23,7 +23,9 @@ typedef struct {
 	double *t;         /* s */
 	double *x, *y, *r; /* offset from the rest position and distance from it */
 } plenum_tracked_run;
-#define PLENUM_TRACKED_RUN_INIT {0, 0, 0, 0, 0.0, NULL, NULL, NULL, NULL, NULL}
+#define PLENUM_TRACKED_RUN_INIT                                                       \
+	{.n = 0, .rows = 0, .missing = 0, .metric = 0, .interval = 0.0, .frame = NULL,   \
+	 .t = NULL, .x = NULL, .y = NULL, .r = NULL}
 
 /* Parses the CSV (or TSV) of `plenum track`: a header naming at least
  * frame, t, x_px, y_px, r_px and status, then one row per frame; a row

@@ -12,38 +12,42 @@
 #include "plenum/drill.h"
 #include "plenum/units.h"
 #include "util/c_locale.h"
+#include "util/names.h"
 
 #define PI 3.14159265358979323846
 
+static const char *const shape_names[] = {[PLENUM_REGION_RECTANGLE] = "rectangle",
+                                          [PLENUM_REGION_DISC] = "disc"};
+static const char *const supply_names[] = {[PLENUM_SUPPLY_PRESSURE] = "pressure",
+                                           [PLENUM_SUPPLY_FLOW] = "flow"};
+
 const char *plenum_region_shape_to_string(plenum_region_shape s)
 {
-	return s == PLENUM_REGION_DISC ? "disc" : "rectangle";
+	return PLENUM_NAME_OF_(shape_names, s, "rectangle");
 }
 
 int plenum_region_shape_from_string(plenum_region_shape *out, const char *s)
 {
-	if (!strcmp(s, "rectangle"))
-		*out = PLENUM_REGION_RECTANGLE;
-	else if (!strcmp(s, "disc"))
-		*out = PLENUM_REGION_DISC;
-	else
-		return plenum_error(PLENUM_EINPUT, "'%s' is not a region shape: use rectangle or disc", s);
+	int i = PLENUM_NAME_INDEX_(shape_names, s, PLENUM_NAME_EXACT);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "'%s' is not a region shape: use rectangle or disc",
+		                    s ? s : "");
+	*out = (plenum_region_shape)i;
 	return 0;
 }
 
 const char *plenum_supply_to_string(plenum_supply s)
 {
-	return s == PLENUM_SUPPLY_FLOW ? "flow" : "pressure";
+	return PLENUM_NAME_OF_(supply_names, s, "pressure");
 }
 
 int plenum_supply_from_string(plenum_supply *out, const char *s)
 {
-	if (!strcmp(s, "pressure"))
-		*out = PLENUM_SUPPLY_PRESSURE;
-	else if (!strcmp(s, "flow"))
-		*out = PLENUM_SUPPLY_FLOW;
-	else
-		return plenum_error(PLENUM_EINPUT, "'%s' is not an air supply: use pressure or flow", s);
+	int i = PLENUM_NAME_INDEX_(supply_names, s, PLENUM_NAME_EXACT);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "'%s' is not an air supply: use pressure or flow",
+		                    s ? s : "");
+	*out = (plenum_supply)i;
 	return 0;
 }
 
@@ -695,6 +699,37 @@ int plenum_design_validate(const plenum_design *d, plenum_violations *out)
 	locale_t old = plenum_c_locale_push();
 	int rc = validate_all(d, out);
 	plenum_c_locale_pop(old);
+	return rc;
+}
+
+/* The problems a refusal names; the rest are counted. */
+#define GATE_SHOWN 3
+
+int plenum_design_require_valid(const plenum_design *d, plenum_violations *out)
+{
+	plenum_violations local = PLENUM_VIOLATIONS_INIT, *v = out ? out : &local;
+	int rc = plenum_design_validate(d, v);
+	size_t total = v->count + v->dropped;
+	if (rc == 0 && total == 1) {
+		rc = plenum_error(PLENUM_EINVALID, "design '%s' is invalid: %s", d->name,
+		                  v->items[0].message);
+	} else if (rc == 0 && total > 1) {
+		char list[GATE_SHOWN * (sizeof v->items[0].message + 32)] = "";
+		size_t shown = v->count < GATE_SHOWN ? v->count : GATE_SHOWN, n = 0;
+		for (size_t k = 0; k < shown && n < sizeof list; k++)
+			n += (size_t)snprintf(list + n, sizeof list - n, "%s[%zu] %s", k ? "; " : "",
+			                      k + 1, v->items[k].message);
+		if (total > shown)
+			rc = plenum_error(PLENUM_EINVALID,
+			                  "design '%s' is invalid (%zu problems): %s; and %zu more "
+			                  "problems (validating the design lists them all)",
+			                  d->name, total, list, total - shown);
+		else
+			rc = plenum_error(PLENUM_EINVALID, "design '%s' is invalid (%zu problems): %s",
+			                  d->name, total, list);
+	}
+	if (!out || rc == PLENUM_ENOMEM)
+		plenum_violations_free(v);
 	return rc;
 }
 

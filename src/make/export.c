@@ -9,13 +9,14 @@
 #include <stdlib.h>
 #include <string.h>
 #include "util/c_locale.h"
+#include "util/names.h"
 #include "plenum/common.h"
 #include "plenum/design_io.h"
 #include "plenum/drill.h"
 #include "plenum/export.h"
 #include "plenum/template.h"
 #include "plenum/units.h"
-#include "util/xml_internal.h"
+#include "util/xml.h"
 
 #define MM 1e3 /* mm per m */
 
@@ -32,18 +33,17 @@ static const struct {
 
 const char *plenum_export_format_to_string(plenum_export_format f)
 {
-	return (unsigned)f < NFORMATS ? formats[f].name : "unknown";
+	return PLENUM_NAME_OF_(formats, f, "unknown");
 }
 
 int plenum_export_format_from_string(plenum_export_format *out, const char *s)
 {
-	for (size_t i = 0; s && i < NFORMATS; i++)
-		if (!strcmp(s, formats[i].name)) {
-			*out = (plenum_export_format)i;
-			return 0;
-		}
-	return plenum_error(PLENUM_EINPUT, "unknown export format '%s': use dxf, excellon, svg or csv",
-	                    s ? s : "");
+	int i = PLENUM_NAME_INDEX_(formats, s, PLENUM_NAME_EXACT);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown export format '%s': use dxf, excellon, svg or csv",
+		                    s ? s : "");
+	*out = (plenum_export_format)i;
+	return 0;
 }
 
 static int ends_with(const char *s, const char *tail)
@@ -106,18 +106,11 @@ static void job_free(job *j)
 static int job_make(job *j, const plenum_design *d, const plenum_export_options *o)
 {
 	int rc = 0;
-	plenum_violations v = PLENUM_VIOLATIONS_INIT;
 	memset(j, 0, sizeof *j);
 	j->d = d;
 	j->o = o;
-	if ((rc = plenum_design_validate(d, &v)) < 0)
+	if ((rc = plenum_design_require_valid(d, NULL)) < 0)
 		goto done;
-	if (v.count) {
-		rc = plenum_error(PLENUM_EINVALID, "design '%s' is not valid (%zu violation%s): %s",
-		                  d->name, v.count + v.dropped, v.count + v.dropped == 1 ? "" : "s",
-		                  v.items[0].message);
-		goto done;
-	}
 	if (!d->nholes) {
 		rc = plenum_error(PLENUM_EINPUT, "design '%s' has no holes to export", d->name);
 		goto done;
@@ -154,7 +147,6 @@ static int job_make(job *j, const plenum_design *d, const plenum_export_options 
 			if (j->tools[t] == d->holes[i].drill)
 				j->count[t]++;
 done:
-	plenum_violations_free(&v);
 	return rc;
 }
 

@@ -14,6 +14,7 @@
 #include "plenum/units.h"
 #include "make/order_internal.h"
 #include "util/c_locale.h"
+#include "util/names.h"
 
 /* A drill's name for a comment or a message: #40 or 2.5mm. */
 #define DRILL_NAME(code) plenum_drill_name((char[PLENUM_DRILL_NAME_MAX]){0}, PLENUM_DRILL_NAME_MAX, (code))
@@ -28,23 +29,17 @@ static const char *const tool_length_names[] = {"touch-off", "same"};
 static const char *const park_names[] = {"g53", "g30", "work"};
 static const char *const coolant_names[] = {"auto", "none", "mist", "flood"};
 
-/* The index of s in names[0..n), or -1. */
-static int name_index(const char *const *names, int n, const char *s)
-{
-	for (int i = 0; i < n; i++)
-		if (s && !strcasecmp(s, names[i]))
-			return i;
-	return -1;
-}
+/* Typed names match in either case. */
+#define FIND(names, s) PLENUM_NAME_INDEX_(names, s, PLENUM_NAME_ANY_CASE)
 
 const char *plenum_gcode_tool_length_to_string(plenum_gcode_tool_length t)
 {
-	return (unsigned)t < 2 ? tool_length_names[t] : "unknown";
+	return PLENUM_NAME_OF_(tool_length_names, t, "unknown");
 }
 
 int plenum_gcode_tool_length_from_string(plenum_gcode_tool_length *out, const char *s)
 {
-	int i = name_index(tool_length_names, 2, s);
+	int i = FIND(tool_length_names, s);
 	if (i < 0)
 		return plenum_error(PLENUM_EINPUT, "unknown tool length handling '%s'; use touch-off or same",
 		                    s ? s : "");
@@ -54,12 +49,12 @@ int plenum_gcode_tool_length_from_string(plenum_gcode_tool_length *out, const ch
 
 const char *plenum_gcode_park_to_string(plenum_gcode_park p)
 {
-	return (unsigned)p < 3 ? park_names[p] : "unknown";
+	return PLENUM_NAME_OF_(park_names, p, "unknown");
 }
 
 int plenum_gcode_park_from_string(plenum_gcode_park *out, const char *s)
 {
-	int i = name_index(park_names, 3, s);
+	int i = FIND(park_names, s);
 	if (i < 0)
 		return plenum_error(PLENUM_EINPUT, "unknown park '%s'; use g53, g30 or work", s ? s : "");
 	*out = (plenum_gcode_park)i;
@@ -68,16 +63,16 @@ int plenum_gcode_park_from_string(plenum_gcode_park *out, const char *s)
 
 const char *plenum_gcode_coolant_to_string(plenum_gcode_coolant c)
 {
-	return (unsigned)c < 4 ? coolant_names[c] : "unknown";
+	return PLENUM_NAME_OF_(coolant_names, c, "unknown");
 }
 
 int plenum_gcode_coolant_from_string(plenum_gcode_coolant *out, const char *s)
 {
-	int i = name_index(coolant_names, 4, s);
-	if (i < 0 && s && !strcasecmp(s, "m7"))
-		i = PLENUM_GCODE_COOLANT_MIST;
-	if (i < 0 && s && !strcasecmp(s, "m8"))
-		i = PLENUM_GCODE_COOLANT_FLOOD;
+	static const char *const m_codes[] = {[PLENUM_GCODE_COOLANT_MIST] = "m7",
+	                                      [PLENUM_GCODE_COOLANT_FLOOD] = "m8"};
+	int i = FIND(coolant_names, s);
+	if (i < 0)
+		i = FIND(m_codes, s);
 	if (i < 0)
 		return plenum_error(PLENUM_EINPUT, "unknown coolant '%s'; use none, mist (M7) or flood (M8)",
 		                    s ? s : "");
@@ -87,74 +82,72 @@ int plenum_gcode_coolant_from_string(plenum_gcode_coolant *out, const char *s)
 
 const char *plenum_gcode_dialect_to_string(plenum_gcode_dialect d)
 {
-	return (unsigned)d < 3 ? dialect_names[d] : "unknown";
+	return PLENUM_NAME_OF_(dialect_names, d, "unknown");
 }
 
 int plenum_gcode_dialect_from_string(plenum_gcode_dialect *out, const char *s)
 {
-	for (int i = 0; i < 3; i++)
-		if (s && !strcasecmp(s, dialect_names[i])) {
-			*out = (plenum_gcode_dialect)i;
-			return 0;
-		}
-	return plenum_error(PLENUM_EINPUT, "unknown G-code dialect '%s'; use linuxcnc, grbl or generic",
-	                    s ? s : "");
+	int i = FIND(dialect_names, s);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown G-code dialect '%s'; use linuxcnc, grbl or generic",
+		                    s ? s : "");
+	*out = (plenum_gcode_dialect)i;
+	return 0;
 }
 
 const char *plenum_gcode_units_to_string(plenum_gcode_units u)
 {
-	return (unsigned)u < 2 ? units_names[u] : "unknown";
+	return PLENUM_NAME_OF_(units_names, u, "unknown");
 }
 
 int plenum_gcode_units_from_string(plenum_gcode_units *out, const char *s)
 {
-	if (s && !strcasecmp(s, "mm")) {
-		*out = PLENUM_GCODE_MM;
-		return 0;
-	}
-	if (s && (!strcasecmp(s, "in") || !strcasecmp(s, "inch"))) {
-		*out = PLENUM_GCODE_INCH;
-		return 0;
-	}
-	return plenum_error(PLENUM_EINPUT, "unknown program units '%s'; use mm or in", s ? s : "");
+	static const char *const long_names[] = {[PLENUM_GCODE_INCH] = "inch"};
+	int i = FIND(units_names, s);
+	if (i < 0)
+		i = FIND(long_names, s);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown program units '%s'; use mm or in", s ? s : "");
+	*out = (plenum_gcode_units)i;
+	return 0;
 }
 
 const char *plenum_gcode_origin_to_string(plenum_gcode_origin o)
 {
-	return (unsigned)o < 3 ? origin_names[o] : "unknown";
+	return PLENUM_NAME_OF_(origin_names, o, "unknown");
 }
 
 int plenum_gcode_origin_from_string(plenum_gcode_origin *out, const char *s)
 {
-	if (s && (!strcasecmp(s, "center") || !strcasecmp(s, "centre"))) {
-		*out = PLENUM_GCODE_ORIGIN_CENTER;
-		return 0;
-	}
-	if (s && !strcasecmp(s, "corner")) {
-		*out = PLENUM_GCODE_ORIGIN_CORNER;
-		return 0;
-	}
-	return plenum_error(PLENUM_EINPUT, "unknown origin '%s'; use center, corner or X,Y", s ? s : "");
+	/* A point is typed as X,Y (cmd_gcode.c), not by its name. */
+	static const char *const typed[] = {[PLENUM_GCODE_ORIGIN_CENTER] = "center",
+	                                    [PLENUM_GCODE_ORIGIN_CORNER] = "corner"};
+	static const char *const british[] = {[PLENUM_GCODE_ORIGIN_CENTER] = "centre"};
+	int i = FIND(typed, s);
+	if (i < 0)
+		i = FIND(british, s);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown origin '%s'; use center, corner or X,Y", s ? s : "");
+	*out = (plenum_gcode_origin)i;
+	return 0;
 }
 
 const char *plenum_gcode_material_to_string(plenum_gcode_material m)
 {
-	return (unsigned)m < 3 ? material_names[m] : "unknown";
+	return PLENUM_NAME_OF_(material_names, m, "unknown");
 }
 
 int plenum_gcode_material_from_string(plenum_gcode_material *out, const char *s)
 {
-	for (int i = 0; i < 3; i++)
-		if (s && !strcasecmp(s, material_names[i])) {
-			*out = (plenum_gcode_material)i;
-			return 0;
-		}
-	if (s && !strcasecmp(s, "pmma")) {
-		*out = PLENUM_GCODE_MATERIAL_ACRYLIC;
-		return 0;
-	}
-	return plenum_error(PLENUM_EINPUT, "unknown material '%s'; use polycarbonate or acrylic",
-	                    s ? s : "");
+	static const char *const chemical[] = {[PLENUM_GCODE_MATERIAL_ACRYLIC] = "pmma"};
+	int i = FIND(material_names, s);
+	if (i < 0)
+		i = FIND(chemical, s);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown material '%s'; use polycarbonate or acrylic",
+		                    s ? s : "");
+	*out = (plenum_gcode_material)i;
+	return 0;
 }
 
 /* Polycarbonate: Highline Plastics, "Drilling Holes in Polycarbonate Sheet":
@@ -359,23 +352,7 @@ static int check_design(const plenum_design *d)
 			                    DRILL_NAME(h->drill),
 			                    mm(b3, sizeof b3, d->sheet.width), mm(b4, sizeof b4, d->sheet.height));
 	}
-	plenum_violations v = PLENUM_VIOLATIONS_INIT;
-	int rc = plenum_design_validate(d, &v);
-	if (rc < 0)
-		goto done;
-	if (v.count) {
-		if (v.count == 1)
-			rc = plenum_error(PLENUM_EINVALID, "design '%s' is invalid: %s", d->name,
-			                  v.items[0].message);
-		else
-			rc = plenum_error(PLENUM_EINVALID,
-			                  "design '%s' is invalid: %s (and %zu more problems; "
-			                  "`plenum check` lists them)",
-			                  d->name, v.items[0].message, v.count - 1);
-	}
-done:
-	plenum_violations_free(&v);
-	return rc;
+	return plenum_design_require_valid(d, NULL);
 }
 
 /* The material's shop practice where an option says AUTO: Highline Plastics
@@ -1161,8 +1138,10 @@ done:
 	return rc;
 }
 
-int plenum_gcode_write(plenum_buf *out, const plenum_design *d,
-                       const plenum_gcode_options *opts, plenum_gcode_plan *plan)
+/* Plans the job and writes it as one program (split 0) or as program part
+ * of one per tool (split 1), handing the plan to the caller when asked. */
+static int write_job(plenum_buf *out, const plenum_design *d, const plenum_gcode_options *opts,
+                     int split, size_t part, plenum_gcode_plan *plan)
 {
 	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
 	plenum_gcode_plan p = PLENUM_GCODE_PLAN_INIT;
@@ -1173,14 +1152,19 @@ int plenum_gcode_write(plenum_buf *out, const plenum_design *d,
 	int rc = plenum_gcode_plan_make(&p, d, &o);
 	if (rc < 0)
 		goto done;
-	if (!plenum_gcode_one_program(&p, &o)) {
+	if (!split && !plenum_gcode_one_program(&p, &o)) {
 		rc = plenum_error(PLENUM_EINPUT,
 		                  "%zu drills with a touch-off each cannot be one program: neither LinuxCNC "
 		                  "nor GRBL lets you set Z0 while a program is paused; write one program "
 		                  "per tool, or set every drill at the same stick-out", p.ntools);
 		goto done;
 	}
-	if ((rc = write_program(out, d, &o, &p, 0, p.ntools, 0)) < 0)
+	if (split && part >= p.nparts) {
+		rc = plenum_error(PLENUM_EINPUT, "program %zu of a job of %zu programs", part + 1, p.nparts);
+		goto done;
+	}
+	size_t t0 = split ? part : 0, t1 = split ? part + 1 : p.ntools;
+	if ((rc = write_program(out, d, &o, &p, t0, t1, split)) < 0)
 		goto done;
 	if (plan) {
 		*plan = p;
@@ -1192,33 +1176,17 @@ done:
 	return rc;
 }
 
+int plenum_gcode_write(plenum_buf *out, const plenum_design *d,
+                       const plenum_gcode_options *opts, plenum_gcode_plan *plan)
+{
+	return write_job(out, d, opts, 0, 0, plan);
+}
+
 int plenum_gcode_write_part(plenum_buf *out, const plenum_design *d,
                             const plenum_gcode_options *opts, size_t part,
                             plenum_gcode_plan *plan)
 {
-	plenum_gcode_options o = PLENUM_GCODE_OPTIONS_INIT;
-	plenum_gcode_plan p = PLENUM_GCODE_PLAN_INIT;
-	if (opts)
-		o = *opts;
-	if (plan)
-		*plan = p;
-	int rc = plenum_gcode_plan_make(&p, d, &o);
-	if (rc < 0)
-		goto done;
-	if (part >= p.nparts) {
-		rc = plenum_error(PLENUM_EINPUT, "program %zu of a job of %zu programs", part + 1, p.nparts);
-		goto done;
-	}
-	if ((rc = write_program(out, d, &o, &p, part, part + 1, 1)) < 0)
-		goto done;
-	if (plan) {
-		*plan = p;
-		p.tools = NULL;
-		p.order = NULL;
-	}
-done:
-	plenum_gcode_plan_free(&p);
-	return rc;
+	return write_job(out, d, opts, 1, part, plan);
 }
 
 int plenum_gcode_tool_table(plenum_buf *out, const plenum_gcode_plan *plan,

@@ -115,21 +115,13 @@ static int check_design(layout *L)
 {
 	const plenum_design *d = L->d;
 	plenum_violations v = PLENUM_VIOLATIONS_INIT;
-	int rc = plenum_design_validate(d, &v);
+	/* With --force the faults are drawn in red instead of refused. */
+	int rc = plenum_design_require_valid(d, &v);
+	if (rc == PLENUM_EINVALID && L->o.force)
+		rc = 0;
 	if (rc < 0)
 		goto done;
 	L->nviolations = v.count + v.dropped;
-	if (L->nviolations && !L->o.force) {
-		if (L->nviolations == 1)
-			rc = plenum_error(PLENUM_EINVALID, "design '%s' is invalid: %s", d->name,
-			                  v.items[0].message);
-		else
-			rc = plenum_error(PLENUM_EINVALID,
-			                  "design '%s' is invalid: %s (and %zu more problems; "
-			                  "`plenum check` lists them)",
-			                  d->name, v.count ? v.items[0].message : "", L->nviolations - 1);
-		goto done;
-	}
 	for (size_t k = 0; k < v.count; k++) {
 		const plenum_violation *e = &v.items[k];
 		size_t a = e->hole_a ? hole_index(d, e->hole_a) : (size_t)-1;

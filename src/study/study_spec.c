@@ -2,21 +2,20 @@
  * against designs/plenum-study.xsd, compiled into the library), their cells,
  * the seeds derived from a cell's values and the fingerprint a finished
  * cell's file records.  Specs are hostile input exactly as designs are
- * (src/design_xml.c): no DOCTYPE, no network, no external resources. */
+ * (src/util/xml.c reads both): no DOCTYPE, no network, no external resources. */
 #include <math.h>
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <libxml/parser.h>
 #include <libxml/tree.h>
-#include <libxml/xmlschemas.h>
 #include "plenum/common.h"
 #include "plenum/design_io.h"
 #include "plenum/drill.h"
 #include "plenum/units.h"
 #include "study/study_internal.h"
-#include "util/xml_internal.h"
+#include "util/names.h"
+#include "util/xml.h"
 
 extern const char plenum_study_schema[];
 extern const unsigned long plenum_study_schema_len;
@@ -28,18 +27,17 @@ static const char *const axis_names[PLENUM_STUDY_AXES] = {
 
 const char *plenum_study_axis_to_string(plenum_study_axis a)
 {
-	return (unsigned)a < PLENUM_STUDY_AXES ? axis_names[a] : "unknown";
+	return PLENUM_NAME_OF_(axis_names, a, "unknown");
 }
 
 int plenum_study_axis_from_string(plenum_study_axis *out, const char *s)
 {
-	for (int i = 0; s && i < PLENUM_STUDY_AXES; i++)
-		if (!strcmp(s, axis_names[i])) {
-			*out = (plenum_study_axis)i;
-			return 0;
-		}
-	return plenum_error(PLENUM_EINPUT, "unknown axis '%s': use holes, min-spacing, drills, "
-	                    "array-size, pendulum-length, cone-radius or supply", s ? s : "");
+	int i = PLENUM_NAME_INDEX_(axis_names, s, PLENUM_NAME_EXACT);
+	if (i < 0)
+		return plenum_error(PLENUM_EINPUT, "unknown axis '%s': use holes, min-spacing, drills, "
+		                    "array-size, pendulum-length, cone-radius or supply", s ? s : "");
+	*out = (plenum_study_axis)i;
+	return 0;
 }
 
 /* ---- hashing: splitmix64's finaliser (Steele, Lea and Flood 2014), as in rng.c ---- */
@@ -76,27 +74,15 @@ static uint64_t hash_u64(uint64_t h, uint64_t v)
 	return hash_bytes(h, &v, sizeof v);
 }
 
-/* ---- the schema, compiled once ---- */
-
-static pthread_once_t schema_once = PTHREAD_ONCE_INIT;
-static xmlSchemaPtr schema;
-
-static void schema_load(void)
-{
-	schema = plenum_xml_schema_compile_(plenum_study_schema, plenum_study_schema_len);
-}
+static plenum_xml_schema_ schema = PLENUM_XML_SCHEMA_("study", plenum_study_schema, plenum_study_schema_len);
 
 /* ---- reading ---- */
 
-typedef struct {
-	const char *file;
-	xmlNodePtr node;
-} reader;
+typedef plenum_xml_at_ reader;
 
 static int at(const reader *r, const char *attr, const char *detail)
 {
-	return plenum_error(PLENUM_EINPUT, "%s:%ld: element '%s': attribute '%s': %s", r->file,
-	                    xmlGetLineNo(r->node), (const char *)r->node->name, attr, detail);
+	return plenum_xml_attr_error_(r, attr, detail);
 }
 
 static int is_ours(xmlNodePtr n, const char *name)
@@ -127,17 +113,7 @@ static int read_count(const reader *r, const char *attr, unsigned long long lo,
 
 static int read_qty(const reader *r, const char *attr, plenum_quantity q, double *out)
 {
-	xmlChar *v = xmlGetNoNsProp(r->node, (const xmlChar *)attr);
-	if (!v)
-		return 0;
-	int rc = plenum_parse_quantity(out, (const char *)v, q);
-	xmlFree(v);
-	if (rc < 0) {
-		char msg[1024];
-		snprintf(msg, sizeof msg, "%s", plenum_error_message());
-		return at(r, attr, msg);
-	}
-	return 0;
+	return plenum_xml_attr_qty_(r, attr, q, out);
 }
 
 /* Applies value v of axis a to design d. */
@@ -259,9 +235,7 @@ static int read_axis(const reader *r, plenum_study *s, plenum_study_axis a)
 		p = e;
 		plenum_study_value_ *val = &ax->values[ax->n];
 		if (parse_value(val, a, tok) < 0) {
-			char msg[1024];
-			snprintf(msg, sizeof msg, "%s", plenum_error_message());
-			rc = at(r, "values", msg);
+			rc = plenum_xml_attr_restate_(r, "values");
 			goto done;
 		}
 		for (size_t k = 0; k < ax->n; k++)
@@ -313,11 +287,8 @@ static int read_base(const reader *r, plenum_study *s, const char *dir,
 	xmlFree(v);
 	plenum_design_free(&s->base);
 	int rc = plenum_design_load(&s->base, path, NULL);
-	if (rc < 0) {
-		char msg[1024];
-		snprintf(msg, sizeof msg, "%s", plenum_error_message());
-		return at(r, "design", msg);
-	}
+	if (rc < 0)
+		return plenum_xml_attr_restate_(r, "design");
 	plenum_violations viol = PLENUM_VIOLATIONS_INIT;
 	plenum_design scratch;
 	plenum_design_init(&scratch);
@@ -367,7 +338,7 @@ static int read_elements(plenum_study *s, xmlNodePtr root, const char *name, con
 		const char *en = (const char *)n->name;
 		if (!strcmp(en, "axes")) {
 			for (xmlNodePtr a = n->children; a; a = a->next) {
-				plenum_study_axis ax;
+				plenum_study_axis ax = PLENUM_AXIS_HOLES; /* set when the name is an axis */
 				if (!is_ours(a, NULL) || plenum_study_axis_from_string(&ax, (const char *)a->name) < 0)
 					continue;
 				reader ra = {name, a};
@@ -500,21 +471,20 @@ static plenum_study *study_new(void)
 int plenum_study_parse(plenum_study **out, const char *data, size_t len, const char *name,
                        const char *dir, const plenum_study_load_options *opts)
 {
+	static const plenum_xml_read_options_ read = {.what = "a study"};
 	plenum_study *s = NULL;
 	xmlDocPtr doc = NULL;
-	xmlSchemaValidCtxtPtr vc = NULL;
-	plenum_xml_capture_ cap = {0};
+	plenum_xml_capture_ cap;
 	int rc = 0;
 	*out = NULL;
-	plenum_xml_harden();
-	if (len == 0)
-		return plenum_error(PLENUM_EINPUT, "%s: the file is empty, not a study", name);
 	if (len > SPEC_MAX)
 		return plenum_error(PLENUM_EINPUT, "%s: larger than the limit of %zu bytes", name, SPEC_MAX);
-	if ((rc = plenum_xml_refuse_doctype(data, len, name)) < 0)
+	if ((rc = plenum_xml_read_(&doc, data, len, name, &read)) < 0)
 		return rc;
-	if (!(s = study_new()))
-		return plenum_error(PLENUM_ENOMEM, "out of memory");
+	if (!(s = study_new())) {
+		rc = plenum_error(PLENUM_ENOMEM, "out of memory");
+		goto done;
+	}
 	if (!(s->spec = malloc(len + 1))) {
 		rc = plenum_error(PLENUM_ENOMEM, "out of memory");
 		goto done;
@@ -522,16 +492,6 @@ int plenum_study_parse(plenum_study **out, const char *data, size_t len, const c
 	memcpy(s->spec, data, len);
 	s->spec[len] = '\0';
 	s->spec_len = len;
-	xmlSetStructuredErrorFunc(&cap, plenum_xml_capture_error_);
-	doc = xmlReadMemory(data, (int)len, name, NULL,
-	                    XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
-	if (!doc || cap.have) {
-		rc = plenum_error(PLENUM_EINPUT, "%s:%d: not well-formed XML: %s", name, cap.line,
-		                  cap.have ? cap.message : "cannot parse");
-		goto done;
-	}
-	if ((rc = plenum_xml_refuse_dtd_(doc, name)) < 0)
-		goto done;
 	xmlNodePtr root = xmlDocGetRootElement(doc);
 	if (!root || !is_ours(root, "study")) {
 		rc = plenum_error(PLENUM_EINPUT, "%s:%ld: not a plenum study: the root element is '%s', "
@@ -539,20 +499,12 @@ int plenum_study_parse(plenum_study **out, const char *data, size_t len, const c
 		                  root ? (const char *)root->name : "", PLENUM_STUDY_NS);
 		goto done;
 	}
-	pthread_once(&schema_once, schema_load);
-	if (!schema) {
-		rc = plenum_error(PLENUM_EINPUT, "the built-in study schema does not compile");
+	if ((rc = plenum_xml_validate_(&schema, doc, &cap)) < 0)
 		goto done;
-	}
-	if (!(vc = xmlSchemaNewValidCtxt(schema))) {
-		rc = plenum_error(PLENUM_ENOMEM, "out of memory");
-		goto done;
-	}
-	xmlSchemaSetValidStructuredErrors(vc, plenum_xml_capture_error_, &cap);
-	if (xmlSchemaValidateDoc(vc, doc) != 0 || cap.have) {
+	if (rc > 0) {
 		/* An axis' value that the schema refuses is explained in plenum's
 		 * words (the accepted units, the drill table) when its reader can. */
-		plenum_study_axis ax;
+		plenum_study_axis ax = PLENUM_AXIS_HOLES; /* set when the name is an axis */
 		if (cap.node && cap.node->type == XML_ELEMENT_NODE && is_ours(cap.node, NULL) &&
 		    plenum_study_axis_from_string(&ax, (const char *)cap.node->name) == 0) {
 			plenum_study *scratch = study_new();
@@ -562,30 +514,16 @@ int plenum_study_parse(plenum_study **out, const char *data, size_t len, const c
 			if (rc < 0)
 				goto done;
 		}
-		/* libxml2 names elements as {namespace}name; plain names read better. */
 		char msg[512];
-		size_t o = 0;
-		for (const char *p = cap.message; *p && o + 1 < sizeof msg; p++) {
-			const char *q = *p == '{' ? strchr(p, '}') : NULL;
-			if (q) {
-				p = q;
-				continue;
-			}
-			msg[o++] = *p;
-		}
-		msg[o] = '\0';
+		plenum_xml_plain_names_(msg, sizeof msg, cap.message);
 		rc = plenum_error(PLENUM_EINPUT, "%s:%d: %s", name, cap.line, cap.have ? msg : "invalid");
 		goto done;
 	}
-	xmlSetStructuredErrorFunc(NULL, NULL);
 	if ((rc = read_elements(s, root, name, dir, opts)) < 0)
 		goto done;
 	*out = s;
 	s = NULL;
 done:
-	xmlSetStructuredErrorFunc(NULL, NULL);
-	if (vc)
-		xmlSchemaFreeValidCtxt(vc);
 	if (doc)
 		xmlFreeDoc(doc);
 	plenum_study_free(s);

@@ -440,7 +440,7 @@ static void test_invalid_refused(void)
 	CHECK_EQ_INT(plenum_template_render(&b, &d, &o), PLENUM_EINVALID);
 	CHECK_EQ_INT(b.len, 0);
 	CHECK_CONTAINS(plenum_error_message(), "is invalid");
-	CHECK_CONTAINS(plenum_error_message(), "more problems");
+	CHECK_CONTAINS(plenum_error_message(), "(3 problems)");
 	o.force = 1;
 	CHECK_EQ_INT(plenum_template_render(&b, &d, &o), 0);
 	CHECK(b.len > 1000);
