@@ -29,6 +29,7 @@
 #include "plenum/paper.h"
 #include "plenum/surface.h"
 #include "plenum/template.h"
+#include "plenum/pgm.h"
 #include "plenum/track.h"
 #include "plenum/track_table.h"
 #include "plenum/model.h"

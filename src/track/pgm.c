@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include "plenum/track.h"
+#include "plenum/pgm.h"
 
 int plenum_image_resize(plenum_image *img, size_t width, size_t height, unsigned maxval)
 {
