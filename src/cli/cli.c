@@ -1,6 +1,7 @@
 /* src/cli/cli.c: messages, option tables, option values and design loading
  * shared by the commands. */
 #include <errno.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -90,7 +91,8 @@ int cli_finish_stdout(void)
 	return bad ? stdout_failed(0) : CLI_OK;
 }
 
-void cli_getopt_init(cli_getopt *g, const cli_opt *opts)
+void cli_getopt_init(cli_getopt *g, const cli_opt *opts, const char *cmd,
+                     plenum_load_options *lo)
 {
 	size_t n = 0, k = 0;
 	g->shortopts[k++] = ':';
@@ -113,10 +115,28 @@ void cli_getopt_init(cli_getopt *g, const cli_opt *opts)
 	}
 	g->longopts[n] = (struct option){NULL, 0, NULL, 0};
 	g->shortopts[k] = '\0';
+	/* A fresh scan of this command's arguments, with getopt_long's own
+	 * messages off: cli_opt_error words them. */
+	optind = 1;
+	opterr = 0;
+	g->cmd = cmd;
+	g->unused = (plenum_load_options)PLENUM_LOAD_OPTIONS_INIT;
+	g->lo = lo ? lo : &g->unused;
+}
+
+int cli_getopt_next(cli_getopt *g, int argc, char **argv)
+{
+	int c;
+	while ((c = getopt_long(argc, argv, g->shortopts, g->longopts, NULL)) == CLI_KEY_SVG_ORIGIN)
+		if (cli_svg_origin(g->cmd, optarg, g->lo))
+			return CLI_KEY_FAILED;
+	return c;
 }
 
 int cli_opt_error(const char *cmd, int c, char **argv)
 {
+	if (c == CLI_KEY_FAILED) /* reported already */
+		return CLI_USAGE;
 	if (c != ':')
 		return cli_usage(cmd, "unknown option '%s'", argv[optind - 1]);
 	/* The message of the days when main took --svg-origin out of every
@@ -325,4 +345,72 @@ int cli_load_design(const char *path, plenum_design *d, const plenum_load_option
 		return CLI_FAIL;
 	}
 	return CLI_OK;
+}
+
+static volatile sig_atomic_t stop_signal;
+static void (*volatile stop_hook)(void);
+
+static void on_stop_signal(int sig)
+{
+	if (stop_signal) {
+		/* A second signal: stop now, leaving no temporary file behind. */
+		plenum_atomic_cleanup_signal();
+		signal(sig, SIG_DFL);
+		raise(sig);
+		return;
+	}
+	stop_signal = sig;
+	if (stop_hook)
+		stop_hook();
+}
+
+void cli_stop_catch(cli_stop *saved, void (*hook)(void))
+{
+	struct sigaction sa;
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_stop_signal;
+	sigemptyset(&sa.sa_mask);
+	stop_signal = 0;
+	stop_hook = hook;
+	sigaction(SIGINT, &sa, &saved->old_int);
+	sigaction(SIGTERM, &sa, &saved->old_term);
+}
+
+void cli_stop_release(const cli_stop *saved)
+{
+	sigaction(SIGINT, &saved->old_int, NULL);
+	sigaction(SIGTERM, &saved->old_term, NULL);
+	stop_hook = NULL;
+}
+
+int cli_stop_signal(void)
+{
+	return stop_signal;
+}
+
+int cli_source_date_epoch(int64_t *out)
+{
+	unsigned long long v;
+	const char *sde = getenv("SOURCE_DATE_EPOCH");
+	if (!sde || !*sde)
+		return CLI_OK;
+	if (plenum_parse_uint(&v, sde) < 0 || v > 253402300799ULL) {
+		cli_error("SOURCE_DATE_EPOCH='%s' is not a number of seconds since 1970", sde);
+		return CLI_FAIL;
+	}
+	*out = (int64_t)v;
+	return CLI_OK;
+}
+
+void cli_clock_text(char *buf, size_t n, double s)
+{
+	if (!isfinite(s) || s < 0) {
+		snprintf(buf, n, "?");
+		return;
+	}
+	long t = (long)(s + 0.5);
+	if (t >= 3600)
+		snprintf(buf, n, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
+	else
+		snprintf(buf, n, "%ld:%02ld", t / 60, t % 60);
 }

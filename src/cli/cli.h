@@ -5,6 +5,7 @@
 #define PLENUM_CLI_H
 
 #include <getopt.h>
+#include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include "plenum.h"
@@ -34,7 +35,8 @@ typedef struct {
 /* The keys of the shared entries, clear of the letters and the 256 up that
  * commands give their own options. */
 enum {
-	CLI_KEY_SVG_ORIGIN = 1024, CLI_KEY_FORMAT, CLI_KEY_SEED, CLI_KEY_THREADS, CLI_KEY_RELEASES,
+	CLI_KEY_SVG_ORIGIN = 1024, CLI_KEY_FAILED, CLI_KEY_FORMAT, CLI_KEY_SEED, CLI_KEY_THREADS,
+	CLI_KEY_RELEASES,
 	CLI_KEY_DURATION, CLI_KEY_DT, CLI_KEY_MODEL, CLI_KEY_PRESSURE, CLI_KEY_QUIET, CLI_KEY_DRILLS,
 	CLI_KEY_MAX_DRILLS
 };
@@ -70,18 +72,50 @@ enum {
 #define CLI_OPT_DT(help) {"dt", 0, "DUR", CLI_KEY_DT, help}
 #define CLI_OPT_PRESSURE(help) {"pressure", 0, "P", CLI_KEY_PRESSURE, help}
 
-/* getopt_long's arguments for a table: ':' first, so that a missing value
- * comes back as ':'.  Commands still reset optind and opterr themselves. */
+/* getopt_long's arguments for a table (':' first, so that a missing value
+ * comes back as ':'), and where --svg-origin goes: cli_getopt_next takes it
+ * itself, into the command's load options. */
 #define CLI_OPTS_MAX 40
 typedef struct {
 	struct option longopts[CLI_OPTS_MAX + 1];
 	char shortopts[2 * CLI_OPTS_MAX + 2];
+	const char *cmd;
+	plenum_load_options *lo;
+	plenum_load_options unused; /* for commands that check --svg-origin only */
 } cli_getopt;
-void cli_getopt_init(cli_getopt *g, const cli_opt *opts);
+/* Builds g from the table of command cmd and starts a scan of the
+ * arguments (optind 1, getopt's messages off).  --svg-origin goes into lo
+ * (NULL: checked, then dropped). */
+void cli_getopt_init(cli_getopt *g, const cli_opt *opts, const char *cmd,
+                     plenum_load_options *lo);
+/* The next option's key, as getopt_long returns it, -1 after the last; a
+ * --svg-origin is taken here, and one that cannot be read is reported and
+ * comes back as CLI_KEY_FAILED, which cli_opt_error turns into CLI_USAGE. */
+int cli_getopt_next(cli_getopt *g, int argc, char **argv);
 /* The usage error for what getopt_long returned and no case took: ':' (a
  * value missing), '?' (an unknown option, or a value given to a flag).
  * Returns CLI_USAGE. */
 int cli_opt_error(const char *cmd, int c, char **argv);
+
+/* SOURCE_DATE_EPOCH (reproducible builds' convention) into *out when it is
+ * set, leaving *out alone when it is not; CLI_FAIL with the message when it
+ * is not a number of seconds since 1970 up to the year 9999. */
+int cli_source_date_epoch(int64_t *out);
+/* s seconds as M:SS or H:MM:SS ("?" if unknown), for progress lines. */
+void cli_clock_text(char *buf, size_t n, double s);
+
+/* SIGINT and SIGTERM while a long command runs: the first is recorded and
+ * calls hook (which may only set flags), so that the command stops after
+ * its current step and writes what it has; a second ends the process at
+ * once, leaving no temporary file.  cli_stop_release puts the earlier
+ * handlers back. */
+typedef struct {
+	struct sigaction old_int, old_term;
+} cli_stop;
+void cli_stop_catch(cli_stop *saved, void (*hook)(void));
+void cli_stop_release(const cli_stop *saved);
+/* The signal that asked for the stop, or 0. */
+int cli_stop_signal(void);
 
 /* The width of --help: no line is longer. */
 #define CLI_HELP_WIDTH 80

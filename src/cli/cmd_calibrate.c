@@ -46,10 +46,8 @@ int cmd_calibrate(int argc, char **argv)
 	const char *out = NULL;
 	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	cli_getopt g;
-	cli_getopt_init(&g, opts);
-	optind = 1;
-	opterr = 0;
-	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
+	cli_getopt_init(&g, opts, "calibrate", &lo);
+	while ((c = cli_getopt_next(&g, argc, argv)) != -1) {
 		switch (c) {
 		case 'D':
 			if (plenum_drill_parse(&cal.drill, optarg) < 0)
@@ -73,10 +71,6 @@ int cmd_calibrate(int argc, char **argv)
 				return cli_usage("calibrate", "--halving must be a positive number of swings");
 			break;
 		case 'o': out = optarg; break;
-		case CLI_KEY_SVG_ORIGIN:
-			if (cli_svg_origin("calibrate", optarg, &lo))
-				return CLI_USAGE;
-			break;
 		case 'h': help(); return CLI_OK;
 		default: return cli_opt_error("calibrate", c, argv);
 		}

@@ -31,15 +31,9 @@ int cmd_check(int argc, char **argv)
 	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	int c;
 	cli_getopt g;
-	cli_getopt_init(&g, opts);
-	optind = 1;
-	opterr = 0;
-	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
+	cli_getopt_init(&g, opts, "check", &lo);
+	while ((c = cli_getopt_next(&g, argc, argv)) != -1) {
 		switch (c) {
-		case CLI_KEY_SVG_ORIGIN:
-			if (cli_svg_origin("check", optarg, &lo))
-				return CLI_USAGE;
-			break;
 		case 'h': help(); return CLI_OK;
 		default: return cli_opt_error("check", c, argv);
 		}

@@ -30,10 +30,8 @@ int cmd_convert(int argc, char **argv)
 	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	int c;
 	cli_getopt g;
-	cli_getopt_init(&g, opts);
-	optind = 1;
-	opterr = 0;
-	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
+	cli_getopt_init(&g, opts, "convert", &lo);
+	while ((c = cli_getopt_next(&g, argc, argv)) != -1) {
 		switch (c) {
 		case 'o': out = optarg; break;
 		case CLI_KEY_FORMAT:
@@ -41,10 +39,6 @@ int cmd_convert(int argc, char **argv)
 				return cli_usage("convert", "--format: use xml or tsv");
 			break;
 		case 'b': base = optarg; break;
-		case CLI_KEY_SVG_ORIGIN:
-			if (cli_svg_origin("convert", optarg, &lo))
-				return CLI_USAGE;
-			break;
 		case 'h': help(); return CLI_OK;
 		default: return cli_opt_error("convert", c, argv);
 		}

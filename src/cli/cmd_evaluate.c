@@ -323,10 +323,8 @@ int cmd_evaluate(int argc, char **argv)
 	unsigned long long v;
 	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	cli_getopt g;
-	cli_getopt_init(&g, opts);
-	optind = 1;
-	opterr = 0;
-	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
+	cli_getopt_init(&g, opts, "evaluate", &lo);
+	while ((c = cli_getopt_next(&g, argc, argv)) != -1) {
 		switch (c) {
 		case CLI_KEY_RELEASES:
 			if (cli_uint("evaluate", "--releases", optarg, 1000000, &v))
@@ -384,10 +382,6 @@ int cmd_evaluate(int argc, char **argv)
 			break;
 		case 'b':
 			if (cli_seed("evaluate", optarg, &base_seed))
-				return CLI_USAGE;
-			break;
-		case CLI_KEY_SVG_ORIGIN:
-			if (cli_svg_origin("evaluate", optarg, &lo))
 				return CLI_USAGE;
 			break;
 		case 'h': help(); return CLI_OK;

@@ -45,16 +45,10 @@ int cmd_export(int argc, char **argv)
 	int have_format = 0, have_units = 0, c;
 	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	cli_getopt g;
-	cli_getopt_init(&g, opts);
-	optind = 1;
-	opterr = 0;
-	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
+	cli_getopt_init(&g, opts, cmd, &lo);
+	while ((c = cli_getopt_next(&g, argc, argv)) != -1) {
 		switch (c) {
 		case 'o': output = optarg; break;
-		case CLI_KEY_SVG_ORIGIN:
-			if (cli_svg_origin(cmd, optarg, &lo))
-				return CLI_USAGE;
-			break;
 		case 'h': help(); return CLI_OK;
 		case CLI_KEY_FORMAT:
 			if (plenum_export_format_from_string(&o.format, optarg) < 0)

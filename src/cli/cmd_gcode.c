@@ -157,21 +157,11 @@ int cmd_gcode(int argc, char **argv)
 	double v;
 	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	cli_getopt g;
-	cli_getopt_init(&g, opts);
-	optind = 1;
-	opterr = 0;
-	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
+	cli_getopt_init(&g, opts, cmd, &lo);
+	while ((c = cli_getopt_next(&g, argc, argv)) != -1) {
 		switch (c) {
-		case 'o':
-			output = optarg;
-			break;
-		case CLI_KEY_SVG_ORIGIN:
-			if (cli_svg_origin(cmd, optarg, &lo))
-				return CLI_USAGE;
-			break;
-		case 'h':
-			help();
-			return CLI_OK;
+		case 'o': output = optarg; break;
+		case 'h': help(); return CLI_OK;
 		case OPT_DIALECT:
 			if (plenum_gcode_dialect_from_string(&o.dialect, optarg) < 0)
 				return cli_usage(cmd, "--dialect: %s", plenum_error_message());

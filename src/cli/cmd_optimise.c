@@ -95,18 +95,11 @@ static double now_s(void)
 }
 
 static plenum_optimiser *volatile running;
-static volatile sig_atomic_t got_signal;
 
-static void on_stop_signal(int sig)
+/* The first SIGINT or SIGTERM stops the search after its current
+ * evaluation. */
+static void stop_search(void)
 {
-	if (got_signal) {
-		/* A second signal: stop now, leaving no temporary file behind. */
-		plenum_atomic_cleanup_signal();
-		signal(sig, SIG_DFL);
-		raise(sig);
-		return;
-	}
-	got_signal = sig;
 	plenum_optimiser_stop(running);
 }
 
@@ -123,19 +116,6 @@ typedef struct {
 	int line_shown;
 } run_state;
 
-static void clock_text(char *buf, size_t n, double s)
-{
-	if (!isfinite(s) || s < 0) {
-		snprintf(buf, n, "?");
-		return;
-	}
-	long t = (long)(s + 0.5);
-	if (t >= 3600)
-		snprintf(buf, n, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
-	else
-		snprintf(buf, n, "%ld:%02ld", t / 60, t % 60);
-}
-
 static void progress_line(run_state *st, const plenum_opt_progress *p, double t)
 {
 	double el = t - st->start;
@@ -144,8 +124,8 @@ static void progress_line(run_state *st, const plenum_opt_progress *p, double t)
 	if (st->time_limit > 0 && (!isfinite(left) || st->time_limit - el < left))
 		left = st->time_limit - el;
 	char e[32], r[32];
-	clock_text(e, sizeof e, el);
-	clock_text(r, sizeof r, left);
+	cli_clock_text(e, sizeof e, el);
+	cli_clock_text(r, sizeof r, left);
 	fprintf(stderr, "\rplenum: %s: eval %ld/%ld  best J %.4f  elapsed %s  remaining %s\033[K",
 	        p->phase, p->evaluations, p->budget, p->best_j, e, r);
 	fflush(stderr);
@@ -213,10 +193,8 @@ int cmd_optimise(int argc, char **argv)
 	int c, ds;
 	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	cli_getopt g;
-	cli_getopt_init(&g, opts);
-	optind = 1;
-	opterr = 0;
-	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
+	cli_getopt_init(&g, opts, "optimise", &lo);
+	while ((c = cli_getopt_next(&g, argc, argv)) != -1) {
 		switch (c) {
 		case 'n':
 			if (cli_uint("optimise", "-n", optarg, PLENUM_HOLES_MAX, &u))
@@ -280,10 +258,6 @@ int cmd_optimise(int argc, char **argv)
 		case 'r': resume = optarg; break;
 		case CLI_KEY_QUIET: quiet = 1; break;
 		case 'o': out = optarg; break;
-		case CLI_KEY_SVG_ORIGIN:
-			if (cli_svg_origin("optimise", optarg, &lo))
-				return CLI_USAGE;
-			break;
 		case 'h': help(); return CLI_OK;
 		default: return cli_opt_error("optimise", c, argv);
 		}
@@ -313,14 +287,9 @@ int cmd_optimise(int argc, char **argv)
 	plenum_design_init(&best);
 	/* From here a signal stops the search cleanly (or, before it starts,
 	 * as soon as it has scored its start). */
-	struct sigaction sa, old_int, old_term;
-	memset(&sa, 0, sizeof sa);
-	sa.sa_handler = on_stop_signal;
-	sigemptyset(&sa.sa_mask);
+	cli_stop saved;
 	running = NULL;
-	got_signal = 0;
-	sigaction(SIGINT, &sa, &old_int);
-	sigaction(SIGTERM, &sa, &old_term);
+	cli_stop_catch(&saved, stop_search);
 	if (cli_load_design(path, &d, &lo) != CLI_OK) {
 		status = CLI_FAIL;
 		goto done;
@@ -395,7 +364,7 @@ int cmd_optimise(int argc, char **argv)
 	st.start = st.last_write = now_s();
 	st.last_line = -1e9;
 	running = opt;
-	if (got_signal)
+	if (cli_stop_signal())
 		plenum_optimiser_stop(opt);
 	int rc = plenum_optimiser_run(opt);
 	running = NULL;
@@ -426,7 +395,8 @@ int cmd_optimise(int argc, char **argv)
 	if (st.failed && status == CLI_OK)
 		status = CLI_FAIL;
 	FILE *f = strcmp(out, "-") ? stdout : stderr;
-	const char *why = got_signal ? (got_signal == SIGINT ? "stopped by SIGINT" : "stopped by SIGTERM")
+	int sig = cli_stop_signal();
+	const char *why = sig ? (sig == SIGINT ? "stopped by SIGINT" : "stopped by SIGTERM")
 	                  : st.timed_out ? "time limit reached"
 	                  : res.stop == PLENUM_OPT_STOP_REQUESTED ? "stopped"
 	                  : res.stop == PLENUM_OPT_STOP_STALLED ? "stalled: candidates kept breaking the rules"
@@ -441,8 +411,7 @@ int cmd_optimise(int argc, char **argv)
 		fprintf(f, "wrote %s\n", out);
 done:
 	running = NULL;
-	sigaction(SIGINT, &old_int, NULL);
-	sigaction(SIGTERM, &old_term, NULL);
+	cli_stop_release(&saved);
 	if (st.log_open)
 		plenum_atomic_abort(&st.log);
 	plenum_design_free(&best);

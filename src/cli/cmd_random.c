@@ -45,10 +45,8 @@ int cmd_random(int argc, char **argv)
 	int c, st;
 	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	cli_getopt g;
-	cli_getopt_init(&g, opts);
-	optind = 1;
-	opterr = 0;
-	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
+	cli_getopt_init(&g, opts, "random", &lo);
+	while ((c = cli_getopt_next(&g, argc, argv)) != -1) {
 		switch (c) {
 		case 'n':
 			if (cli_uint("random", "-n", optarg, PLENUM_HOLES_MAX, &count))
@@ -79,10 +77,6 @@ int cmd_random(int argc, char **argv)
 				return st;
 			break;
 		case 'o': out = optarg; break;
-		case CLI_KEY_SVG_ORIGIN:
-			if (cli_svg_origin("random", optarg, &lo))
-				return CLI_USAGE;
-			break;
 		case 'h': help(); return CLI_OK;
 		default: return cli_opt_error("random", c, argv);
 		}

@@ -101,10 +101,8 @@ int cmd_report(int argc, char **argv)
 	int c;
 	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	cli_getopt g;
-	cli_getopt_init(&g, opts);
-	optind = 1;
-	opterr = 0;
-	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
+	cli_getopt_init(&g, opts, CMD, &lo);
+	while ((c = cli_getopt_next(&g, argc, argv)) != -1) {
 		switch (c) {
 		case 'o': out = optarg; break;
 		case CLI_KEY_SEED:
@@ -155,10 +153,6 @@ int cmd_report(int argc, char **argv)
 			break;
 		case OPT_TRACK: track_path = optarg; break;
 		case OPT_DATA: data = optarg; break;
-		case CLI_KEY_SVG_ORIGIN:
-			if (cli_svg_origin(CMD, optarg, &lo))
-				return CLI_USAGE;
-			break;
 		case 'h': help(); return CLI_OK;
 		default: return cli_opt_error(CMD, c, argv);
 		}
@@ -176,14 +170,8 @@ int cmd_report(int argc, char **argv)
 		                 out);
 	if (data && !*data)
 		return cli_usage(CMD, "--data needs a folder");
-	const char *sde = getenv("SOURCE_DATE_EPOCH");
-	if (sde && *sde) {
-		if (plenum_parse_uint(&v, sde) < 0 || v > 253402300799ULL) {
-			cli_error("SOURCE_DATE_EPOCH='%s' is not a number of seconds since 1970", sde);
-			return CLI_FAIL;
-		}
-		o.source_date_epoch = (int64_t)v;
-	}
+	if (cli_source_date_epoch(&o.source_date_epoch) != CLI_OK)
+		return CLI_FAIL;
 	o.design_path = design_path;
 	o.track_path = track_path;
 

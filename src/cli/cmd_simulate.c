@@ -303,10 +303,8 @@ int cmd_simulate(int argc, char **argv)
 	int c;
 	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	cli_getopt g;
-	cli_getopt_init(&g, opts);
-	optind = 1;
-	opterr = 0;
-	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
+	cli_getopt_init(&g, opts, "simulate", &lo);
+	while ((c = cli_getopt_next(&g, argc, argv)) != -1) {
 		switch (c) {
 		case 'S':
 			if (cli_qty_pair("simulate", "--start", optarg, PLENUM_QTY_LENGTH, &ro.x0, &ro.y0))
@@ -379,10 +377,6 @@ int cmd_simulate(int argc, char **argv)
 			have_format = 1;
 			break;
 		case 'o': out = optarg; break;
-		case CLI_KEY_SVG_ORIGIN:
-			if (cli_svg_origin("simulate", optarg, &lo))
-				return CLI_USAGE;
-			break;
 		case 'h': help(); return CLI_OK;
 		default: return cli_opt_error("simulate", c, argv);
 		}

@@ -50,31 +50,11 @@ static void help(void)
 }
 
 static volatile int stop_flag;
-static volatile sig_atomic_t got_signal;
 
-static void on_stop_signal(int sig)
+/* The first SIGINT or SIGTERM stops the study after its current tasks. */
+static void stop_study(void)
 {
-	if (got_signal) {
-		plenum_atomic_cleanup_signal();
-		signal(sig, SIG_DFL);
-		raise(sig);
-		return;
-	}
-	got_signal = sig;
 	stop_flag = 1;
-}
-
-static void clock_text(char *buf, size_t n, double s)
-{
-	if (!isfinite(s) || s < 0) {
-		snprintf(buf, n, "?");
-		return;
-	}
-	long t = (long)(s + 0.5);
-	if (t >= 3600)
-		snprintf(buf, n, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
-	else
-		snprintf(buf, n, "%ld:%02ld", t / 60, t % 60);
 }
 
 typedef struct {
@@ -89,8 +69,8 @@ static void show(progress_state *st, const plenum_study_progress *p, int final)
 	char e[32], r[32];
 	double rate = p->elapsed > 0 ? (double)p->evaluations / p->elapsed : 0;
 	double left = p->evaluations > 0 ? (double)p->evaluations_left / rate : NAN;
-	clock_text(e, sizeof e, p->elapsed);
-	clock_text(r, sizeof r, final ? 0 : left);
+	cli_clock_text(e, sizeof e, p->elapsed);
+	cli_clock_text(r, sizeof r, final ? 0 : left);
 	fprintf(stderr, "%splenum: study: cells %zu/%zu (%zu kept)  evaluations %ld (%.1f/s)  "
 	        "elapsed %s  remaining %s%s", st->live ? "\r" : "", p->cells_done, p->cells_total,
 	        p->cells_kept, p->evaluations, rate, e, r, st->live ? "\033[K" : "\n");
@@ -151,10 +131,8 @@ int cmd_study(int argc, char **argv)
 #endif
 	/* --help was answered above, before MPI started: an 'h' here comes
 	 * from -hq or --he, refused as unknown as it always was. */
-	cli_getopt_init(&g, opts);
-	optind = 1;
-	opterr = 0;
-	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1 && status == CLI_OK) {
+	cli_getopt_init(&g, opts, "study", NULL);
+	while ((c = cli_getopt_next(&g, argc, argv)) != -1 && status == CLI_OK) {
 		switch (c) {
 		case 'o': out = optarg; break;
 		case CLI_KEY_THREADS:
@@ -165,11 +143,6 @@ int cmd_study(int argc, char **argv)
 			break;
 		case 'c': only = optarg; break;
 		case CLI_KEY_QUIET: quiet = 1; break;
-		case CLI_KEY_SVG_ORIGIN: {
-			plenum_load_options unused = PLENUM_LOAD_OPTIONS_INIT;
-			status = cli_svg_origin("study", optarg, &unused);
-			break;
-		}
 		default: status = rank0 ? cli_opt_error("study", c, argv) : CLI_USAGE; break;
 		}
 	}
@@ -191,14 +164,9 @@ int cmd_study(int argc, char **argv)
 	}
 
 	plenum_study *s = NULL;
-	struct sigaction sa, old_int, old_term;
-	memset(&sa, 0, sizeof sa);
-	sa.sa_handler = on_stop_signal;
-	sigemptyset(&sa.sa_mask);
+	cli_stop saved;
 	stop_flag = 0;
-	got_signal = 0;
-	sigaction(SIGINT, &sa, &old_int);
-	sigaction(SIGTERM, &sa, &old_term);
+	cli_stop_catch(&saved, stop_study);
 	progress_state ps;
 	memset(&ps, 0, sizeof ps);
 	ps.quiet = quiet;
@@ -225,8 +193,7 @@ int cmd_study(int argc, char **argv)
 	if (rank > 0) {
 		/* Rank 0 reports the study; a worker says only what went wrong
 		 * with its own task, which also reaches rank 0. */
-		sigaction(SIGINT, &old_int, NULL);
-		sigaction(SIGTERM, &old_term, NULL);
+		cli_stop_release(&saved);
 		if (plenum_study_mpi_work(s, threads) < 0) {
 			cli_error("rank %d: %s", rank, plenum_error_message());
 			plenum_study_mpi_abort(1);
@@ -251,10 +218,12 @@ int cmd_study(int argc, char **argv)
 	if (!quiet && ps.shown)
 		fputc('\n', stderr);
 	if (rc == PLENUM_ESTOPPED) {
+		int sig = cli_stop_signal();
 		cli_error("study stopped by %s: %zu of %zu cells are finished in %s; rerun the same "
 		          "command to resume",
-		          got_signal == SIGINT ? "SIGINT" : got_signal == SIGTERM ? "SIGTERM (under mpirun: "
-		          "the job was cancelled or a rank died)" : "request",
+		          sig == SIGINT    ? "SIGINT"
+		          : sig == SIGTERM ? "SIGTERM (under mpirun: the job was cancelled or a rank died)"
+		                           : "request",
 		          ps.last.cells_done, ps.last.cells_total, out);
 		status = CLI_FAIL;
 	} else if (rc < 0) {
@@ -277,8 +246,7 @@ int cmd_study(int argc, char **argv)
 	plenum_study_mpi_finalize();
 #endif
 done:
-	sigaction(SIGINT, &old_int, NULL);
-	sigaction(SIGTERM, &old_term, NULL);
+	cli_stop_release(&saved);
 	plenum_study_free(s);
 	plenum_plot_release_caches();
 	return status;

@@ -62,21 +62,11 @@ int cmd_template(int argc, char **argv)
 	unsigned long long v;
 	plenum_load_options lo = PLENUM_LOAD_OPTIONS_INIT;
 	cli_getopt g;
-	cli_getopt_init(&g, opts);
-	optind = 1;
-	opterr = 0;
-	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
+	cli_getopt_init(&g, opts, cmd, &lo);
+	while ((c = cli_getopt_next(&g, argc, argv)) != -1) {
 		switch (c) {
-		case 'o':
-			output = optarg;
-			break;
-		case CLI_KEY_SVG_ORIGIN:
-			if (cli_svg_origin(cmd, optarg, &lo))
-				return CLI_USAGE;
-			break;
-		case 'h':
-			help();
-			return CLI_OK;
+		case 'o': output = optarg; break;
+		case 'h': help(); return CLI_OK;
 		case CLI_KEY_FORMAT:
 			if (plenum_template_format_from_string(&o.format, optarg) < 0)
 				return cli_usage(cmd, "--format: %s", plenum_error_message());
@@ -126,14 +116,8 @@ int cmd_template(int argc, char **argv)
 	if (have_dpi && o.format != PLENUM_TEMPLATE_PNG)
 		return cli_usage(cmd, "--dpi applies to PNG output only");
 
-	const char *sde = getenv("SOURCE_DATE_EPOCH");
-	if (sde && *sde) {
-		if (plenum_parse_uint(&v, sde) < 0 || v > 253402300799ULL) {
-			cli_error("SOURCE_DATE_EPOCH='%s' is not a number of seconds since 1970", sde);
-			return CLI_FAIL;
-		}
-		o.source_date_epoch = (int64_t)v;
-	}
+	if (cli_source_date_epoch(&o.source_date_epoch) != CLI_OK)
+		return CLI_FAIL;
 
 	plenum_design d;
 	int rc = CLI_OK;

@@ -231,10 +231,8 @@ int cmd_track(int argc, char **argv)
 	unsigned long long u;
 	cli_getopt g;
 
-	cli_getopt_init(&g, opts);
-	optind = 1;
-	opterr = 0;
-	while ((c = getopt_long(argc, argv, g.shortopts, g.longopts, NULL)) != -1) {
+	cli_getopt_init(&g, opts, CMD, NULL);
+	while ((c = cli_getopt_next(&g, argc, argv)) != -1) {
 		switch (c) {
 		case 'o': output = optarg; break;
 		case CLI_KEY_FORMAT: format = optarg; break;
@@ -326,12 +324,6 @@ int cmd_track(int argc, char **argv)
 				return cli_usage(CMD, "--min-area: at least 1 pixel");
 			o.frame.min_area = (size_t)u;
 			break;
-		case CLI_KEY_SVG_ORIGIN: {
-			plenum_load_options unused = PLENUM_LOAD_OPTIONS_INIT;
-			if (cli_svg_origin(CMD, optarg, &unused))
-				return CLI_USAGE;
-			break;
-		}
 		case 'h':
 			help();
 			return CLI_OK;
