@@ -11,8 +11,8 @@
 #include "plenum/design.h"
 #include "plenum/drill.h"
 #include "plenum/units.h"
-#include "util/c_locale.h"
-#include "util/names.h"
+#include "util/common_internal.h"
+#include "util/names_internal.h"
 
 #define PI 3.14159265358979323846
 

@@ -8,7 +8,7 @@
 #include <string.h>
 #include "plenum/common.h"
 #include "plenum/design_io.h"
-#include "util/names.h"
+#include "util/names_internal.h"
 
 static const char *const format_names[] = {[PLENUM_FORMAT_AUTO] = "auto", [PLENUM_FORMAT_XML] = "xml",
                                            [PLENUM_FORMAT_TSV] = "tsv", [PLENUM_FORMAT_SVG] = "svg"};

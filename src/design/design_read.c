@@ -7,7 +7,7 @@
 #include "plenum/design_io.h"
 #include "plenum/drill.h"
 #include "plenum/units.h"
-#include "util/c_locale.h"
+#include "util/common_internal.h"
 
 void plenum_design_name_from_path(plenum_design *d, const char *path)
 {

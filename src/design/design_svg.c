@@ -19,8 +19,8 @@
 #include "plenum/design_io.h"
 #include "plenum/drill.h"
 #include "plenum/units.h"
-#include "util/xml.h"
-#include "util/c_locale.h"
+#include "util/xml_internal.h"
+#include "util/common_internal.h"
 
 #define SVG_NS "http://www.w3.org/2000/svg"
 #define SODIPODI_NS "http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd"

@@ -9,7 +9,7 @@
 #include "plenum/design_io.h"
 #include "plenum/drill.h"
 #include "plenum/units.h"
-#include "util/c_locale.h"
+#include "util/common_internal.h"
 
 int plenum_design_parse_tsv(plenum_design *out, const char *data, size_t len, const char *name,
                             const plenum_load_options *opts)

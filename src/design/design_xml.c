@@ -12,7 +12,7 @@
 #include "plenum/design_io.h"
 #include "plenum/drill.h"
 #include "plenum/units.h"
-#include "util/xml.h"
+#include "util/xml_internal.h"
 
 extern const char plenum_design_schema[];
 extern const unsigned long plenum_design_schema_len;

@@ -8,15 +8,15 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "util/c_locale.h"
-#include "util/names.h"
+#include "util/common_internal.h"
+#include "util/names_internal.h"
 #include "plenum/common.h"
 #include "plenum/design_io.h"
 #include "plenum/drill.h"
 #include "plenum/export.h"
 #include "plenum/template.h"
 #include "plenum/units.h"
-#include "util/xml.h"
+#include "util/xml_internal.h"
 
 #define MM 1e3 /* mm per m */
 

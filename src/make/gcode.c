@@ -13,8 +13,8 @@
 #include "plenum/drill.h"
 #include "plenum/units.h"
 #include "make/order_internal.h"
-#include "util/c_locale.h"
-#include "util/names.h"
+#include "util/common_internal.h"
+#include "util/names_internal.h"
 
 /* A drill's name for a comment or a message: #40 or 2.5mm. */
 #define DRILL_NAME(code) plenum_drill_name((char[PLENUM_DRILL_NAME_MAX]){0}, PLENUM_DRILL_NAME_MAX, (code))

@@ -12,7 +12,7 @@
 #include "plenum/common.h"
 #include "plenum/template.h"
 #include "plenum/units.h"
-#include "util/c_locale.h"
+#include "util/common_internal.h"
 
 #define MM 1e-3
 #define INCH PLENUM_INCH

@@ -13,8 +13,8 @@
 #include <string.h>
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
-#include "util/c_locale.h"
-#include "util/xml.h"
+#include "util/common_internal.h"
+#include "util/xml_internal.h"
 #include "draw/surface_internal.h"
 #include "plenum/design_io.h"
 #include "plenum/output.h"

@@ -8,7 +8,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include "report/report_internal.h"
-#include "util/c_locale.h"
+#include "util/common_internal.h"
 #include "plenum/common.h"
 #include "plenum/output.h"
 #include "plenum/units.h"

@@ -15,7 +15,7 @@
 #include "plenum/random.h"
 #include "plenum/rng.h"
 #include "plenum/units.h"
-#include "util/names.h"
+#include "util/names_internal.h"
 
 /* Candidates in a row that break the rules before a search counts as
  * stalled: each costs microseconds, so this bounds a hopeless search to a

@@ -8,7 +8,7 @@
 #include "sim/model_internal.h"
 #include "plenum/common.h"
 #include "plenum/drill.h"
-#include "util/names.h"
+#include "util/names_internal.h"
 
 static const char *const kind_names[] = {[PLENUM_MODEL_PHYSICAL] = "physical",
                                          [PLENUM_MODEL_PAPER] = "paper",

@@ -9,7 +9,7 @@
 #include <string.h>
 #include "sim/sim_internal.h"
 #include "plenum/common.h"
-#include "util/names.h"
+#include "util/names_internal.h"
 
 const char *plenum_event_kind_to_string(plenum_event_kind k)
 {

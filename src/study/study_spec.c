@@ -14,8 +14,8 @@
 #include "plenum/drill.h"
 #include "plenum/units.h"
 #include "study/study_internal.h"
-#include "util/names.h"
-#include "util/xml.h"
+#include "util/names_internal.h"
+#include "util/xml_internal.h"
 
 extern const char plenum_study_schema[];
 extern const unsigned long plenum_study_schema_len;

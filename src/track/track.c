@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "plenum/track.h"
-#include "util/names.h"
+#include "util/names_internal.h"
 
 #define PI 3.14159265358979323846
 

@@ -5,7 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "util/c_locale.h"
+#include "util/common_internal.h"
 #include "plenum/common.h"
 #include "plenum/track_table.h"
 #include "plenum/units.h"

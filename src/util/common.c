@@ -8,7 +8,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include "plenum/common.h"
-#include "util/c_locale.h"
+#include "util/common_internal.h"
 
 static _Thread_local char last_error[2048];
 

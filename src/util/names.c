@@ -1,7 +1,7 @@
 /* src/util/names.c: enum values by name and names by value over one table
  * (see names.h). */
 #include <string.h>
-#include "util/names.h"
+#include "util/names_internal.h"
 
 static const char *entry(const void *table, size_t stride, int i)
 {

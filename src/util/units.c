@@ -9,7 +9,7 @@
 #include <string.h>
 #include "plenum/common.h"
 #include "plenum/units.h"
-#include "util/c_locale.h"
+#include "util/common_internal.h"
 
 typedef struct {
 	const char *name;

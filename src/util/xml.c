@@ -13,7 +13,7 @@
 #include <libxml/xmlerror.h>
 #include "plenum/common.h"
 #include "plenum/units.h"
-#include "util/xml.h"
+#include "util/xml_internal.h"
 
 /* ---- hardening ---- */
 

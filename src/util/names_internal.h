@@ -1,5 +1,5 @@
-/* src/util/names.h: the one way an enum's values and their names meet, for
- * the _to_string and _from_string pair every enum a user can type has
+/* src/util/names_internal.h: the one way an enum's values and their names
+ * meet, for the _to_string and _from_string pair every enum a user can type has
  * (NLopt's habit, STYLE.md).  A table is an array indexed by the enum's
  * value whose entries are a name (const char *) or a struct led by one; a
  * NULL name stands for no name, so that a table of other spellings can

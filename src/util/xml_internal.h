@@ -1,5 +1,5 @@
-/* src/util/xml.h: the one way the library reads an XML document (hostile
- * input: libxml2 hardened, no DOCTYPE, no network, the first error in
+/* src/util/xml_internal.h: the one way the library reads an XML document
+ * (hostile input: libxml2 hardened, no DOCTYPE, no network, the first error in
  * plenum's words), validates it against a built-in schema, and escapes
  * text for the XML it writes (private to the library; the public part is
  * include/plenum/xml.h). */

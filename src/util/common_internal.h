@@ -1,6 +1,6 @@
-/* src/util/c_locale.h: the C locale for locale-independent number printing, and
- * the one decimal number syntax the readers share (private to the
- * library). */
+/* src/util/common_internal.h: the C locale for locale-independent number
+ * printing (src/util/common.c), and the one decimal number syntax the
+ * readers share (private to the library). */
 #ifndef PLENUM_C_LOCALE_H
 #define PLENUM_C_LOCALE_H
 #include <locale.h>
