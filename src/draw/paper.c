@@ -6,6 +6,7 @@
 #include <strings.h>
 #include "plenum/paper.h"
 #include "plenum/units.h"
+#include "util/names_internal.h"
 
 static const struct {
 	const char *name;
@@ -21,18 +22,17 @@ static const struct {
 
 const char *plenum_paper_to_string(plenum_paper p)
 {
-	if ((unsigned)p > PLENUM_PAPER_CUSTOM)
-		return "unknown";
-	return papers[p].name;
+	return PLENUM_NAME_OF_(papers, (int)p, "unknown");
 }
 
 int plenum_paper_from_string(plenum_paper *out, const char *s)
 {
-	for (int p = 0; p < PLENUM_PAPER_CUSTOM; p++)
-		if (s && !strcasecmp(s, papers[p].name)) {
-			*out = (plenum_paper)p;
-			return 0;
-		}
+	/* "custom" is a size typed as WxH, not a name to type. */
+	int p = plenum_name_index_(papers, sizeof *papers, PLENUM_PAPER_CUSTOM, s, PLENUM_NAME_ANY_CASE);
+	if (p >= 0) {
+		*out = (plenum_paper)p;
+		return 0;
+	}
 	return plenum_error(PLENUM_EINPUT,
 	                    "unknown paper '%s': use letter, a4, a3, tabloid, legal or WxH "
 	                    "(for example 8.5x11in or 210mmx297mm)", s ? s : "");
@@ -49,7 +49,7 @@ int plenum_paper_size(plenum_paper p, double *width, double *height)
 
 int plenum_paper_parse(plenum_paper *paper, double *width, double *height, const char *text)
 {
-	plenum_paper p;
+	plenum_paper p = PLENUM_PAPER_CUSTOM;
 	if (!text || !*text)
 		return plenum_error(PLENUM_EINPUT, "empty paper size");
 	if (plenum_paper_from_string(&p, text) == 0) {

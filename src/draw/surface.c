@@ -7,24 +7,23 @@
 #include <cairo-svg.h>
 #include "plenum/output.h"
 #include "draw/surface_internal.h"
+#include "util/names_internal.h"
 
 static const char *const format_names[] = {"pdf", "svg", "png"};
 static const char *const format_titles[] = {"PDF", "SVG", "PNG"}; /* for messages */
 
 const char *plenum_surface_format_to_string(plenum_surface_format f)
 {
-	if ((unsigned)f > PLENUM_SURFACE_PNG)
-		return "unknown";
-	return format_names[f];
+	return PLENUM_NAME_OF_(format_names, (int)f, "unknown");
 }
 
 int plenum_surface_format_from_string(plenum_surface_format *out, const char *s)
 {
-	for (int f = 0; f <= PLENUM_SURFACE_PNG; f++)
-		if (s && !strcasecmp(s, format_names[f])) {
-			*out = (plenum_surface_format)f;
-			return 0;
-		}
+	int f = PLENUM_NAME_INDEX_(format_names, s, PLENUM_NAME_ANY_CASE);
+	if (f >= 0) {
+		*out = (plenum_surface_format)f;
+		return 0;
+	}
 	return plenum_error(PLENUM_EINPUT, "unknown format '%s': use pdf, svg or png", s ? s : "");
 }
 
