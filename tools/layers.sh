@@ -74,12 +74,17 @@ done
 if [ -d "$b/obj" ]; then
 	defs=$(mktemp "${TMPDIR:-/tmp}/plenum-defs.XXXXXX")
 	trap 'rm -f "$bad" "$defs"' EXIT
-	for o in "$b"/obj/*/*.o; do
+	# objects: the library's, skipping any left by a source since removed.
+	objects=$(for o in "$b"/obj/*/*.o; do
+		s=${o#"$b"/obj/}
+		case $s in gen/*) echo "$o" ;; *) [ -f "src/${s%.o}.c" ] && echo "$o" ;; esac
+	done)
+	for o in $objects; do
 		l=$(basename "$(dirname "$o")")
 		[ "$l" = gen ] && l=design
 		nm --defined-only "$o" | awk -v l="$l" '$2 ~ /^[TDBRC]$/ && $3 ~ /^plenum_/ { print $3, l }'
 	done | sort > "$defs"
-	for o in "$b"/obj/*/*.o; do
+	for o in $objects; do
 		l=$(basename "$(dirname "$o")")
 		[ "$l" = gen ] && continue
 		r=$(rank "$l")
