@@ -5,7 +5,7 @@
  * <circle id="hole-N"> per hole on one Inkscape layer per drill, the design
  * in <metadata>, so plenum reads it back as the same design) and a CSV of
  * the holes.  Holes are numbered as the drilling template numbers them
- * (plenum_template_hole_numbers, render.h).
+ * (plenum_template_hole_numbers, template.h).
  *
  *     plenum_export_options o = PLENUM_EXPORT_OPTIONS_INIT;
  *     o.format = PLENUM_EXPORT_DXF;

@@ -1,6 +1,6 @@
 /* plenum/order.h: the order in which a design's holes are drilled, the one
  * rule behind every G-code program (gcode.h) and the template's hole numbers
- * (render.h): one tool per drill, smallest diameter first; within a tool a
+ * (template.h): one tool per drill, smallest diameter first; within a tool a
  * nearest-neighbour tour from where the machine is, improved by 2-opt.
  *
  *     size_t *order = malloc(d->nholes * sizeof *order);

@@ -6,7 +6,7 @@
  *     if (plenum_paper_parse(&p, &w, &h, "210mmx297mm") == 0)
  *         ... w = 0.210, h = 0.297, p = PLENUM_PAPER_CUSTOM ...
  *
- * The template (render.h) and the report (report.h) take their paper from
+ * The template (template.h) and the report (report.h) take their paper from
  * here. */
 #ifndef PLENUM_PAPER_H
 #define PLENUM_PAPER_H

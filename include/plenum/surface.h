@@ -1,5 +1,5 @@
 /* plenum/surface.h: the three file formats plenum draws in with cairo, one
- * enum for the plots (plot.h) and the drilling template (render.h): PDF
+ * enum for the plots (plot.h) and the drilling template (template.h): PDF
  * pages, an SVG drawing and a PNG image.
  *
  *     plenum_surface_format f;
