@@ -160,9 +160,10 @@ int plenum_eval_run_batch_(plenum_eval_release *rel, unsigned count, uint64_t *s
 		k01[r] = 0;
 		plenum_coverage_add(&sc->cov[r], a->x, a->y);
 	}
-	batch_plan plan = {st,       sc,        ly,           k01,       m,        integ,
-	                   dt,       n,         every_cov,    every_01,  every_renorm,
-	                   every_cov, every_01, every_renorm};
+	batch_plan plan = {.st = st, .sc = sc, .ly = ly, .k01 = k01, .m = m, .integ = integ,
+	                   .dt = dt, .n = n, .every_cov = every_cov, .every_01 = every_01,
+	                   .every_renorm = every_renorm, .at_cov = every_cov, .at_01 = every_01,
+	                   .at_renorm = every_renorm};
 	plenum_lane_schedule_ s = {plan_next, plan_whole, plan_sample, &plan};
 	plenum_lanes_run_(st, acted, m, integ, dt, n, o->reference, &s);
 	if (k01[0] >= 20) {

@@ -724,23 +724,14 @@ static void steps_lanes(plenum_state *st, const plenum_model *m, const plenum_in
 	steps_scalar(st, m, h, n, reference, acted);
 }
 
-int plenum_lanes_avx2_(const plenum_model *m, int reference)
-{
-#ifdef HAVE_AVX2_PATH
-	return m->kind == PLENUM_MODEL_PHYSICAL && !reference && m->gamma == 0.0 && have_avx2();
-#else
-	(void)m;
-	(void)reference;
-	return 0;
-#endif
-}
-
 void plenum_lanes_run_(plenum_state *st, int *acted, const plenum_model *m,
                        const plenum_integrator *integ, double h, long long n, int reference,
                        const plenum_lane_schedule_ *s)
 {
 #ifdef HAVE_AVX2_PATH
-	if (plenum_lanes_avx2_(m, reference)) {
+	/* The lanes run in AVX2 registers for the physical model's undamped
+	 * grid steps; everything else one lane at a time. */
+	if (m->kind == PLENUM_MODEL_PHYSICAL && !reference && m->gamma == 0.0 && have_avx2()) {
 		run_avx2(st, acted, m, h, n, s);
 		return;
 	}

@@ -20,10 +20,6 @@ typedef struct {
 	void *ctx;
 } plenum_lane_schedule_;
 
-/* Do the lanes of model m run in AVX2 registers (else one lane at a
- * time)?  reference: the plain scalar loop over all holes. */
-int plenum_lanes_avx2_(const plenum_model *m, int reference);
-
 /* n steps of h of the trajectories st[0 .. PLENUM_LANES-1] of model m by
  * integ (the physical model's Verlet step through the grid, over every
  * hole with reference, or the model's own integrator), acted[l] set once
