@@ -62,6 +62,10 @@ typedef struct {
  * of height (the spreading rate of a turbulent round jet). */
 #define PLENUM_CONE_GAP 0.005
 #define PLENUM_JET_SPREAD 0.094
+/* A round jet's mass flux over the hole's, per hole diameter of height: its
+ * entrainment (Ricou and Spalding 1961), which sets the jets' drag on the
+ * moving cone in the driven model. */
+#define PLENUM_JET_ENTRAIN 0.32
 /* The quality factor the driven model takes when a design has no measured
  * ring-down: the quadratic air drag on the cone at a 30 mm swing
  * (docs/driven.md). */
@@ -127,15 +131,17 @@ double plenum_model_damping_rate(const plenum_model *m);  /* 1/s, omega / Q or 0
 
 /* Acceleration (m/s^2) of the tip at (x, y) moving with (vx, vy): the
  * rigid pendulum's restoring force -(k / m) r, every jet whose cone
- * covers the tip, and damping.  At a hole's centre that hole's force is zero. */
+ * covers the tip, and damping (for the driven model, the jets' drag on the
+ * moving cone too).  At a hole's centre that hole's push is zero. */
 void plenum_model_accel(const plenum_model *m, double x, double y, double vx, double vy,
                         double *ax, double *ay);
 /* The power (W) of the forces on the tip at (x, y) moving with (vx, vy),
  * as plenum_model_accel applies them, times the model's mass: *jets, the
  * jets' push dotted with the velocity (of either sign); *damping, what the
- * linear damping takes out, m (omega / Q) |v|^2 (>= 0).  Each is exactly 0
- * with the air off (no pressure above ambient, or no holes) or with no
- * damping.  Their difference is the rate of change of the pendulum's own
+ * damping takes out (>= 0): the linear damping's m (omega / Q) |v|^2 and,
+ * for the driven model, the jets' drag on the moving cone.  *jets is
+ * exactly 0 with the air off (no pressure above ambient, or no holes), and
+ * *damping with no damping and the air off.  Their difference is the rate of change of the pendulum's own
  * energy, plenum_model_pendulum_energy.  plenum_model_energy also counts
  * the jets' potential, so for the conservative models (physical, paper) it
  * changes at -*damping alone, and for driven at *jets less the part its

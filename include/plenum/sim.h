@@ -33,6 +33,9 @@ typedef struct {
 	uint64_t sig;  /* which cones cover (x, y): a sum of per-hole keys */
 	double md2;    /* m^2, squared distance from (x, y) to the nearest centre
 	                  of a cone covering it; the cone radius squared if none */
+	double g[3];   /* 1/s, the driven model's jets' drag at (x, y), the
+	                  symmetric matrix (xx, xy, yy) of the acceleration -g v;
+	                  0 for the other models */
 } plenum_state;
 
 /* A hole interaction: the tip entering or leaving a hole's cone radius. */

@@ -23,8 +23,9 @@ static const cli_opt opts[] = {
 	                                    "Verlet with located cone crossings), paper (the "
 	                                    "paper's program: force toward the hole, its scheme) or "
 	                                    "driven (jets of finite width on a cone that leans with "
-	                                    "the rod, damped with Q 400 unless --damping or a "
-	                                    "calibration says otherwise; docs/driven.md)"},
+	                                    "the rod and that they drag as it moves, damped with "
+	                                    "Q 400 unless --damping or a calibration says "
+	                                    "otherwise; docs/driven.md)"},
 	{"damping", 0, "Q", 'q', "linear damping of quality factor Q (default: the design's "
 	                         "calibrated ring-down, else none; 0 for none)"},
 	CLI_OPT_PRESSURE("the valve's setting above ambient (Pa, kPa, mmH2O or inH2O; default: a "

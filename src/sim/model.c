@@ -438,7 +438,8 @@ int plenum_model_new(plenum_model **out, const plenum_design *d, const plenum_mo
 		m->apex_inv = malloc(n * sizeof *m->apex_inv);
 		m->rim0 = malloc(n * sizeof *m->rim0);
 		m->rim_inv = malloc(n * sizeof *m->rim_inv);
-		if (!m->apex_inv || !m->rim0 || !m->rim_inv) {
+		m->entrain = malloc(n * sizeof *m->entrain);
+		if (!m->apex_inv || !m->rim0 || !m->rim_inv || !m->entrain) {
 			rc = plenum_error(PLENUM_ENOMEM, "out of memory");
 			goto done;
 		}
@@ -451,12 +452,22 @@ int plenum_model_new(plenum_model **out, const plenum_design *d, const plenum_mo
 			m->apex_inv[j] = 1.0 / w_apex;
 			m->rim0[j] = m->rc - w_rim;
 			m->rim_inv[j] = 1.0 / (2.0 * w_rim);
+			/* A round jet's mass flux grows by entrainment as 0.32 z / d
+			 * times the hole's (Ricou and Spalding 1961), from a few
+			 * diameters up; below that it is the hole's own. */
+			m->entrain[j] = m->hd[j] > 0.0 ? PLENUM_JET_ENTRAIN / m->hd[j] : 0.0;
 			widest = fmax(widest, w_rim);
 		}
 		m->sup2 = (m->rc + widest) * (m->rc + widest);
 		m->half_angle = a;
 		m->inv_len = 1.0 / p->length;
 		m->inv_sin2a = 1.0 / sin(2.0 * a);
+		/* The jets' drag: the push is M sin(a) cos(a) and the drag rate
+		 * mdot cos^2(a) / m_eff with mdot = M / U, so it is the push's
+		 * acceleration times cot(a) / U, U the jet's speed at the hole. */
+		double u0 = PLENUM_JET_CV * sqrt(2.0 * dp / air->density);
+		m->cot_a = 1.0 / tan(a);
+		m->drag_coef = u0 > 0.0 ? m->cot_a / u0 : 0.0;
 	}
 	m->rec = aligned_alloc(32, ((n * sizeof *m->rec + 31) / 32) * 32);
 	if (!m->rec) {
@@ -499,6 +510,7 @@ void plenum_model_free(plenum_model *m)
 	free(m->apex_inv);
 	free(m->rim0);
 	free(m->rim_inv);
+	free(m->entrain);
 	free(m);
 }
 
@@ -522,10 +534,10 @@ void plenum_model_accel(const plenum_model *m, double x, double y, double vx, do
                         double *ax, double *ay)
 {
 	uint64_t sig;
-	double md2;
-	plenum_model_accel_point_(m, x, y, ax, ay, &sig, &md2);
-	*ax -= m->gamma * vx;
-	*ay -= m->gamma * vy;
+	double md2, g[3];
+	plenum_model_accel_point_(m, x, y, ax, ay, &sig, &md2, g);
+	*ax -= m->gamma * vx + (g[0] * vx + g[1] * vy);
+	*ay -= m->gamma * vy + (g[1] * vx + g[2] * vy);
 }
 
 void plenum_model_power(const plenum_model *m, double x, double y, double vx, double vy,
@@ -534,13 +546,13 @@ void plenum_model_power(const plenum_model *m, double x, double y, double vx, do
 	/* The jets' sum as the integrators form it: the same holes of the
 	 * cell's list in the same order (plenum_model_accel_grid and
 	 * plenum_model_accel_driven_). */
-	double sx = 0.0, sy = 0.0;
+	double sx = 0.0, sy = 0.0, g[3] = {0.0, 0.0, 0.0};
 	uint32_t cnt;
 	const uint32_t *list = plenum_model_cell(m, x, y, &cnt);
 	for (uint32_t i = 0; i < cnt; i++) {
 		double fx, fy;
 		if (m->kind == PLENUM_MODEL_DRIVEN)
-			plenum_model_jet_driven_(m, list[i], x, y, &sx, &sy);
+			plenum_model_jet_driven_(m, list[i], x, y, &sx, &sy, g);
 		else if (plenum_model_jet(m, list[i], x, y, &fx, &fy)) {
 			sx += fx;
 			sy += fy;
@@ -548,7 +560,10 @@ void plenum_model_power(const plenum_model *m, double x, double y, double vx, do
 	}
 	/* + 0.0: a jet of no force makes -0 against a negative velocity. */
 	*jets = m->mass * (sx * vx + sy * vy) + 0.0;
-	*damping = m->mass * m->gamma * (vx * vx + vy * vy);
+	/* The damping's loss: the linear damping's, and the driven model's
+	 * jets' drag, v . g v. */
+	double drag = vx * (g[0] * vx + g[1] * vy) + vy * (g[1] * vx + g[2] * vy);
+	*damping = m->mass * (m->gamma * (vx * vx + vy * vy) + drag);
 }
 
 double plenum_model_pendulum_energy(const plenum_model *m, double x, double y, double vx,

@@ -30,6 +30,12 @@ struct plenum_model {
 	 * other models sup2 is rc2 and the arrays are NULL. */
 	double sup2, half_angle, inv_len, inv_sin2a;
 	double *apex_inv, *rim0, *rim_inv;
+	/* The driven model's jets' drag on the moving cone (docs/driven.md):
+	 * cot(a) over the jet's speed at the hole (s/m, 0 with the air off),
+	 * cot(a) and the apex's gap for the height where a jet meets the cone,
+	 * and per hole the entrainment's growth of the jet's mass flux per
+	 * metre of height, 0.32 / d. */
+	double drag_coef, cot_a, *entrain;
 	double pressure; /* Pa absolute, the plenum pressure the jets see */
 	double wells;    /* J, sum of F_i r_cone (bounds the paper model's wells) */
 	size_t n;
@@ -105,24 +111,42 @@ static inline int plenum_model_jet(const plenum_model *m, size_t j, double x, do
 	return 1;
 }
 
-/* The driven model's push of hole j at (x, y), added to (*sx, *sy); returns
- * whether the tip lies under its cone (for the membership signature).
- * docs/driven.md derives each factor. */
+/* The driven model's push of hole j at (x, y), added to (*sx, *sy), and the
+ * drag of its jet on the moving cone, added to the symmetric rate matrix
+ * g (1/s: xx, xy, yy; the acceleration is -g v); returns whether the tip
+ * lies under its cone (for the membership signature).  docs/driven.md
+ * derives each factor. */
 static inline int plenum_model_jet_driven_(const plenum_model *m, size_t j, double x, double y,
-                                           double *sx, double *sy)
+                                           double *sx, double *sy, double g[3])
 {
 	double dx = x - m->hx[j], dy = y - m->hy[j];
 	double d2 = dx * dx + dy * dy;
-	if (!(d2 < m->sup2) || !(d2 > 0.0))
+	if (!(d2 < m->sup2))
 		return d2 < m->rc2;
 	double rho = sqrt(d2);
 	/* Near the apex the jet meets both sides of the cone: the net push
 	 * grows from 0 as the share on the far side shrinks. */
-	double t = rho * m->apex_inv[j], s = t < 1.0 ? t * (2.0 - t) : 1.0;
+	double t = rho * m->apex_inv[j], q = t < 1.0 ? t * (2.0 - t) : 1.0;
 	/* Across the rim the cone catches less and less of the jet. */
 	double u = (rho - m->rim0[j]) * m->rim_inv[j];
-	if (u > 0.0)
-		s *= u >= 1.0 ? 0.0 : 1.0 - u * u * (3.0 - 2.0 * u);
+	double rim = u > 0.0 ? (u >= 1.0 ? 0.0 : 1.0 - u * u * (3.0 - 2.0 * u)) : 1.0;
+	/* The jet's drag: the mass flux the cone catches, grown by entrainment
+	 * up to the height where the jet meets the cone, times cos^2 a, acts
+	 * on the velocity along the line to the hole; where the jet straddles
+	 * the apex, on every direction alike. */
+	double z = PLENUM_CONE_GAP + fmin(rho, m->rc) * m->cot_a;
+	double gj = m->ha[j] * m->drag_coef * fmax(1.0, m->entrain[j] * z) * rim;
+	if (d2 > 0.0) {
+		double c = gj * q / d2, iso = 0.5 * gj * (1.0 - q);
+		g[0] += c * dx * dx + iso;
+		g[1] += c * dx * dy;
+		g[2] += c * dy * dy + iso;
+	} else {
+		g[0] += 0.5 * gj;
+		g[2] += 0.5 * gj;
+		return 1;
+	}
+	double s = q * rim;
 	/* The cone leans with the rod: the side facing the hole, toward -d,
 	 * meets the vertical jet at a - (that direction . r) / L. */
 	double lean = -(dx * x + dy * y) / rho * m->inv_len;
@@ -187,33 +211,40 @@ static inline void plenum_model_accel_grid(const plenum_model *m, double x, doub
 	*md2 = mn;
 }
 
-/* The driven model's acceleration through the cell's candidate list; *md2
- * is rc2 (its steps are never split). */
+/* The driven model's acceleration through the cell's candidate list, and
+ * its jets' drag g (as plenum_model_jet_driven_); *md2 is rc2 (its steps
+ * are never split). */
 static inline void plenum_model_accel_driven_(const plenum_model *m, double x, double y,
-                                              double *ax, double *ay, uint64_t *sig, double *md2)
+                                              double *ax, double *ay, uint64_t *sig, double *md2,
+                                              double g[3])
 {
 	uint32_t cnt;
 	const uint32_t *list = plenum_model_cell(m, x, y, &cnt);
 	double sx = 0.0, sy = 0.0;
 	uint64_t s = 0;
+	g[0] = g[1] = g[2] = 0.0;
 	for (uint32_t i = 0; i < cnt; i++)
-		s += plenum_model_jet_driven_(m, list[i], x, y, &sx, &sy) ? m->key[list[i]] : 0u;
+		s += plenum_model_jet_driven_(m, list[i], x, y, &sx, &sy, g) ? m->key[list[i]] : 0u;
 	*ax = sx - m->w2 * x;
 	*ay = sy - m->w2 * y;
 	*sig = s;
 	*md2 = m->rc2;
 }
 
-/* The acceleration of whichever model m is, for the integrators that serve
- * more than one; the physical model's own hot paths call
- * plenum_model_accel_grid and plenum_model_accel_all directly. */
+/* The acceleration of whichever model m is, and the driven model's jets'
+ * drag g (0 for the others), for the integrators that serve more than one;
+ * the physical model's own hot paths call plenum_model_accel_grid and
+ * plenum_model_accel_all directly. */
 static inline void plenum_model_accel_point_(const plenum_model *m, double x, double y,
-                                             double *ax, double *ay, uint64_t *sig, double *md2)
+                                             double *ax, double *ay, uint64_t *sig, double *md2,
+                                             double g[3])
 {
-	if (m->kind == PLENUM_MODEL_DRIVEN)
-		plenum_model_accel_driven_(m, x, y, ax, ay, sig, md2);
-	else
+	if (m->kind == PLENUM_MODEL_DRIVEN) {
+		plenum_model_accel_driven_(m, x, y, ax, ay, sig, md2, g);
+	} else {
 		plenum_model_accel_grid(m, x, y, ax, ay, sig, md2);
+		g[0] = g[1] = g[2] = 0.0;
+	}
 }
 
 #endif

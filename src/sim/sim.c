@@ -354,7 +354,7 @@ void plenum_verlet_resolve_end_(plenum_state *s, const plenum_model *m, double h
 
 static void start_common(plenum_state *s, const plenum_model *m)
 {
-	plenum_model_accel_point_(m, s->x, s->y, &s->ax, &s->ay, &s->sig, &s->md2);
+	plenum_model_accel_point_(m, s->x, s->y, &s->ax, &s->ay, &s->sig, &s->md2, s->g);
 }
 
 static void step_verlet(plenum_state *s, const plenum_model *m, double dt, plenum_event_fn ev,
@@ -386,11 +386,38 @@ static void step_end_events(const plenum_model *m, double px, double py, uint64_
 		free(buf);
 }
 
+/* The driven model's step: velocity Verlet with the velocity-dependent
+ * part (the linear damping and the jets' drag) taken explicitly in the
+ * first half-kick and implicitly in the second, as a 2x2 solve. */
+static void step_verlet_drag(plenum_state *s, const plenum_model *m, double dt)
+{
+	double hh = 0.5 * dt, gm = m->gamma;
+	double ax = s->ax - gm * s->vx - (s->g[0] * s->vx + s->g[1] * s->vy);
+	double ay = s->ay - gm * s->vy - (s->g[1] * s->vx + s->g[2] * s->vy);
+	double vhx = s->vx + hh * ax, vhy = s->vy + hh * ay;
+	double md2;
+	s->x += dt * vhx;
+	s->y += dt * vhy;
+	plenum_model_accel_point_(m, s->x, s->y, &s->ax, &s->ay, &s->sig, &md2, s->g);
+	/* The drag at the new position, s->g, in the implicit half. */
+	double bx = vhx + hh * s->ax, by = vhy + hh * s->ay;
+	double a11 = 1.0 + hh * (gm + s->g[0]), a12 = hh * s->g[1], a22 = 1.0 + hh * (gm + s->g[2]);
+	double det = a11 * a22 - a12 * a12;
+	s->vx = (a22 * bx - a12 * by) / det;
+	s->vy = (a11 * by - a12 * bx) / det;
+}
+
 static void step_verlet_plain(plenum_state *s, const plenum_model *m, double dt,
                               plenum_event_fn ev, void *payload)
 {
 	double px = s->x, py = s->y, md2;
 	uint64_t psig = s->sig;
+	if (m->kind == PLENUM_MODEL_DRIVEN) {
+		step_verlet_drag(s, m, dt);
+		s->t += dt;
+		step_end_events(m, px, py, psig, s, ev, payload);
+		return;
+	}
 	double hh = 0.5 * dt;
 	double ax = s->ax, ay = s->ay;
 	if (m->gamma != 0.0) {
@@ -400,7 +427,7 @@ static void step_verlet_plain(plenum_state *s, const plenum_model *m, double dt,
 	double vhx = s->vx + hh * ax, vhy = s->vy + hh * ay;
 	s->x += dt * vhx;
 	s->y += dt * vhy;
-	plenum_model_accel_point_(m, s->x, s->y, &s->ax, &s->ay, &s->sig, &md2);
+	plenum_model_accel_point_(m, s->x, s->y, &s->ax, &s->ay, &s->sig, &md2, s->g);
 	s->vx = vhx + hh * s->ax;
 	s->vy = vhy + hh * s->ay;
 	if (m->gamma != 0.0) {
@@ -429,7 +456,7 @@ static void step_paper(plenum_state *s, const plenum_model *m, double dt, plenum
 	s->vy += 0.5 * dt * ay;
 	s->x += dt * s->vx;
 	s->y += dt * s->vy;
-	plenum_model_accel_point_(m, s->x, s->y, &s->ax, &s->ay, &s->sig, &md2);
+	plenum_model_accel_point_(m, s->x, s->y, &s->ax, &s->ay, &s->sig, &md2, s->g);
 	s->t += dt;
 	step_end_events(m, px, py, psig, s, ev, payload);
 }

@@ -7,8 +7,12 @@
  * of the process's CPU time (so that other work on the machine does not
  * count against it); then the wall time of a default evaluate on 1 and 2
  * threads, and of the built device's (designs/default.xml: every setting
- * of its valve curve).  Best of three. */
+ * of its valve curve).  Best of three.  Last, the cost of a smooth force:
+ * the physical model's scalar step with and without its crossing locator,
+ * and the driven model's force (smooth, with the jets' drag) against the
+ * physical one's at the same points. */
 #define _GNU_SOURCE /* clock_gettime */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
@@ -38,6 +42,99 @@ static double timed(const plenum_design *d, const plenum_eval_options *o, plenum
 		*cpu = c < *cpu ? c : *cpu;
 	}
 	return best;
+}
+
+/* The scalar integrators on 16 releases of 60 s from a ring of 40 mm over
+ * d: steps per second of CPU time, best of three; the positions of the
+ * first run (every 10 ms) go to pts. */
+static double run_rate(const plenum_model *m, const char *integrator, double (*pts)[4],
+                       size_t *npts)
+{
+	double best = 0.0;
+	for (int rep = 0; rep < 3; rep++) {
+		double c0 = clock_of(CLOCK_PROCESS_CPUTIME_ID), steps = 0.0;
+		for (int k = 0; k < 16; k++) {
+			plenum_run_options o = PLENUM_RUN_OPTIONS_INIT;
+			o.integrator = integrator;
+			o.x0 = 0.040 * cos(0.3927 * k);
+			o.y0 = 0.040 * sin(0.3927 * k);
+			o.duration = 60.0;
+			plenum_trajectory t = PLENUM_TRAJECTORY_INIT;
+			plenum_stop why;
+			int rc = plenum_run(pts && rep == 0 ? &t : NULL, NULL, m, &o, &why);
+			if (rc < 0) {
+				fprintf(stderr, "bench_sim: %s\n", plenum_error_message());
+				return -1.0;
+			}
+			for (size_t i = 0; pts && rep == 0 && i < t.n; i++) {
+				pts[*npts][0] = t.x[i];
+				pts[*npts][1] = t.y[i];
+				pts[*npts][2] = t.vx[i];
+				pts[*npts][3] = t.vy[i];
+				(*npts)++;
+			}
+			plenum_trajectory_free(&t);
+			steps += 60000.0;
+		}
+		double r = steps / (clock_of(CLOCK_PROCESS_CPUTIME_ID) - c0);
+		best = r > best ? r : best;
+	}
+	return best;
+}
+
+/* Force evaluations per second of CPU time at the points, best of three;
+ * *sum gets a checksum, so that the loop is not optimised away. */
+static double accel_rate(const plenum_model *m, double (*pts)[4], size_t n, double *sum)
+{
+	double best = 0.0;
+	for (int rep = 0; rep < 3; rep++) {
+		double c0 = clock_of(CLOCK_PROCESS_CPUTIME_ID), s = 0.0;
+		for (int pass = 0; pass < 10; pass++)
+			for (size_t i = 0; i < n; i++) {
+				double ax, ay;
+				plenum_model_accel(m, pts[i][0], pts[i][1], pts[i][2], pts[i][3], &ax, &ay);
+				s += ax + ay;
+			}
+		double r = 10.0 * (double)n / (clock_of(CLOCK_PROCESS_CPUTIME_ID) - c0);
+		best = r > best ? r : best;
+		*sum = s;
+	}
+	return best;
+}
+
+/* The cost of a smooth force (see the top). */
+static int smooth_force(const plenum_design *d)
+{
+	plenum_model *mp = NULL, *md = NULL;
+	plenum_model_options mo = PLENUM_MODEL_OPTIONS_INIT;
+	int rc = plenum_model_new(&mp, d, &mo);
+	mo.kind = PLENUM_MODEL_DRIVEN;
+	if (rc == 0)
+		rc = plenum_model_new(&md, d, &mo);
+	enum { NPTS = 16 * 6001 };
+	static double pts[NPTS][4];
+	size_t n = 0;
+	double located = -1, plain = -1, fp = -1, fd = -1, sp = 0, sd = 0;
+	if (rc == 0) {
+		located = run_rate(mp, "verlet", pts, &n);
+		plain = run_rate(mp, "verlet-plain", NULL, NULL);
+		fp = accel_rate(mp, pts, n, &sp);
+		fd = accel_rate(md, pts, n, &sd);
+	}
+	plenum_model_free(mp);
+	plenum_model_free(md);
+	if (rc < 0 || located < 0 || plain < 0) {
+		fprintf(stderr, "bench_sim: %s\n", plenum_error_message());
+		return -1;
+	}
+	printf("scalar step, crossings located:  %8.1f million steps/s/core (16 releases x 60 s)\n",
+	       located / 1e6);
+	printf("scalar step, blind to them:      %8.1f million steps/s/core (the locator: %.0f %% of a step)\n",
+	       plain / 1e6, 100.0 * (1.0 - located / plain));
+	printf("force, physical / driven:        %8.1f / %.1f million per s at the same %zu points "
+	       "(driven: %.2f times the cost; checksums %.3g, %.3g)\n",
+	       fp / 1e6, fd / 1e6, n, fp / fd, sp, sd);
+	return 0;
 }
 
 int main(int argc, char **argv)
@@ -81,6 +178,8 @@ int main(int argc, char **argv)
 	printf("default evaluate, 1 thread:      %8.3f s (%.3f s of CPU)\n", tf, cf);
 	printf("default evaluate, 2 threads:     %8.3f s (target < 0.25 s)\n", t2);
 	printf("J = %.4f\n", fast.objective);
+	if (smooth_force(&d) < 0)
+		return 1;
 	plenum_design_free(&d);
 	const char *built[] = {"designs/default.xml", "designs/small.xml"};
 	for (int k = 0; k < 2; k++) {

@@ -6,7 +6,9 @@
  * reference;
  * and, over 50 seeded random 20-hole designs, the stability of J's ranking
  * (Spearman >= 0.8 against another release seed at twice the duration)
- * and its convergence in dt (mean J moves < 2 % when dt halves). */
+ * and its convergence in dt (mean J moves < 2 % when dt halves); and over
+ * 50 random layouts of the built device, the ranking's agreement between
+ * two independent release sets (Spearman >= 0.85). */
 #include "harness.h"
 #include "plenum.h"
 
@@ -261,6 +263,35 @@ static double spearman(const double *a, const double *b, int n)
 	return s / sqrt(sa * sb);
 }
 
+/* The built device (the default design, fed by its compressor through the
+ * valve): over 50 seeded random 20-hole layouts, J on one release set and
+ * on an independent one (another stream) ranks them alike, with a
+ * Spearman correlation of at least 0.85. */
+static void test_rank_between_release_sets(void)
+{
+	enum { N = 50 };
+	double a[N], b[N];
+	for (int i = 0; i < N; i++) {
+		plenum_design d;
+		plenum_design_init(&d);
+		plenum_rng g;
+		plenum_rng_seed_stream(&g, 2000 + (uint64_t)i, 0);
+		CHECK_EQ_INT(plenum_random_layout(&d, 20, &g, 0, NULL), 0);
+		plenum_eval_options o = PLENUM_EVAL_OPTIONS_INIT;
+		plenum_eval_result r;
+		CHECK_EQ_INT(plenum_evaluate(&r, &d, &o), 0);
+		a[i] = r.objective;
+		o.stream = 1;
+		CHECK_EQ_INT(plenum_evaluate(&r, &d, &o), 0);
+		b[i] = r.objective;
+		plenum_design_free(&d);
+	}
+	double rho = spearman(a, b, N);
+	printf("#   Spearman %.3f between two independent release sets over %d layouts of the built "
+	       "device\n", rho, N);
+	CHECK_MSG(rho >= 0.85, "Spearman rank correlation %.3f", rho);
+}
+
 /* 50 seeded random 20-hole designs on the default region, each scored at
  * the defaults, with another release seed at twice the duration, and at
  * half the step. */
@@ -342,6 +373,7 @@ int main(void)
 	RUN(test_no_holes);
 	RUN(test_default_design);
 	RUN(test_stability_and_convergence);
+	RUN(test_rank_between_release_sets);
 	RUN(test_rank_over_discharge);
 	return HARNESS_END();
 }

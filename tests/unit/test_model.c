@@ -483,6 +483,63 @@ static void test_driven_jet(void)
 	plenum_design_free(&d);
 }
 
+/* The driven model's jets drag the moving cone: the mass flux the cone
+ * catches, grown by entrainment to the height where the jet meets it,
+ * times cos^2 a, acting on the velocity along the line to the hole and not
+ * across it (docs/driven.md); over the apex on every direction alike; and
+ * nothing with the air off. */
+static void test_jet_drag(void)
+{
+	plenum_design d;
+	device(&d);
+	plenum_design_clear_holes(&d);
+	plenum_design_add_hole(&d, 1, 0.010, 0.0, 30);
+	plenum_model *md = NULL, *off = NULL;
+	plenum_model_options o = PLENUM_MODEL_OPTIONS_INIT;
+	o.kind = PLENUM_MODEL_DRIVEN;
+	CHECK_EQ_INT(plenum_model_new(&md, &d, &o), 0);
+	o.pressure = 0.0;
+	CHECK_EQ_INT(plenum_model_new(&off, &d, &o), 0);
+	if (!md || !off)
+		goto done;
+	double a = d.pendulum.cone_half_angle, dia = plenum_hole_diameter(&d.holes[0]);
+	double dp = d.air.plenum_pressure - d.air.ambient_pressure;
+	double u0 = PLENUM_JET_CV * sqrt(2.0 * dp / d.air.density);
+	/* At the rest point, 10 mm from the hole: past the apex's fade and
+	 * inside the rim's, where the push is the whole jet's. */
+	double ax, ay, bx, by, push;
+	plenum_model_accel(md, 0, 0, 0, 0, &push, &ay);
+	push = fabs(push);
+	double z = PLENUM_CONE_GAP + 0.010 / tan(a);
+	double want = push / tan(a) / u0 * fmax(1.0, PLENUM_JET_ENTRAIN * z / dia);
+	printf("#   the jet's drag 10 mm from a #30 hole at %.0f Pa: %.4g /s (jet %.3g m/s, entrainment %.3g); "
+	       "the air's at Q 400: %.4g /s\n",
+	       dp, want, u0, PLENUM_JET_ENTRAIN * z / dia, plenum_model_omega(md) / PLENUM_DRIVEN_Q);
+	plenum_model_accel(md, 0, 0, 0, 0, &ax, &ay);
+	plenum_model_accel(md, 0, 0, 0.01, 0, &bx, &by);
+	CHECK_NEAR((bx - ax) / 0.01, -want, 1e-9 * want);
+	CHECK_NEAR(by - ay, 0.0, 1e-15);
+	plenum_model_accel(md, 0, 0, 0, 0.01, &bx, &by);
+	CHECK_NEAR(bx - ax, 0.0, 1e-15);
+	CHECK_NEAR(by - ay, 0.0, 1e-15);
+	/* Over the hole's centre the jet meets the apex all round: half the
+	 * drag on each direction, at the apex's height. */
+	double ax0, ay0;
+	plenum_model_accel(md, 0.010, 0, 0, 0, &ax0, &ay0);
+	double want0 = push / tan(a) / u0 * fmax(1.0, PLENUM_JET_ENTRAIN * PLENUM_CONE_GAP / dia);
+	plenum_model_accel(md, 0.010, 0, 0.01, 0, &bx, &by);
+	CHECK_NEAR((bx - ax0) / 0.01, -0.5 * want0, 1e-9 * want0);
+	plenum_model_accel(md, 0.010, 0, 0, 0.01, &bx, &by);
+	CHECK_NEAR((by - ay0) / 0.01, -0.5 * want0, 1e-9 * want0);
+	/* With the air off the moving cone feels nothing but gravity. */
+	plenum_model_accel(off, 0, 0, 0.01, 0.01, &bx, &by);
+	CHECK(bx == 0.0 && by == 0.0);
+done:
+	plenum_model_free(md);
+	plenum_model_free(off);
+	plenum_design_free(&d);
+}
+
 int main(void)
 {
 	RUN(test_kind_names);
@@ -490,6 +547,7 @@ int main(void)
 	RUN(test_rigid_pendulum);
 	RUN(test_calibration);
 	RUN(test_driven_jet);
+	RUN(test_jet_drag);
 	RUN(test_directions);
 	RUN(test_potential);
 	RUN(test_canonical_order);

@@ -584,6 +584,61 @@ static void test_power_columns(void)
 	plenum_design_free(&d);
 }
 
+/* The driven model's jets drag the moving cone (docs/driven.md).  Without
+ * any other damping, released from (40, -30) mm over the regulated design,
+ * they alone bring the pendulum to rest within 12.5 minutes; over the
+ * first 3 minutes their drag is that of a quality factor under 200, more
+ * than the cone's air drag at Q 400. */
+static void test_jets_drag_to_rest(void)
+{
+	plenum_design d;
+	if (load(&d, "designs/default-regulated.xml"))
+		return;
+	plenum_model *m = NULL;
+	plenum_model_options mo = PLENUM_MODEL_OPTIONS_INIT;
+	mo.kind = PLENUM_MODEL_DRIVEN;
+	mo.damping_q = 0.0;
+	CHECK_EQ_INT(plenum_model_new(&m, &d, &mo), 0);
+	if (!m) {
+		plenum_design_free(&d);
+		return;
+	}
+	CHECK(plenum_model_damping_rate(m) == 0.0);
+	plenum_run_options o = PLENUM_RUN_OPTIONS_INIT;
+	o.x0 = 0.040;
+	o.y0 = -0.030;
+	o.duration = 750;
+	plenum_trajectory t = PLENUM_TRAJECTORY_INIT;
+	plenum_stop why;
+	CHECK_EQ_INT(plenum_run(&t, NULL, m, &o, &why), 0);
+	double kin = 0.0, loss = 0.0, early = 0.0, late = 0.0;
+	size_t ne = 0, nl = 0;
+	for (size_t i = 0; i < t.n; i++) {
+		double v2 = t.vx[i] * t.vx[i] + t.vy[i] * t.vy[i];
+		if (t.t[i] <= 180.0) {
+			kin += plenum_model_mass(m) * v2;
+			loss += t.p_damping[i];
+		}
+		if (t.t[i] >= 60.0 && t.t[i] < 180.0) {
+			early += v2;
+			ne++;
+		} else if (t.t[i] >= 630.0) {
+			late += v2;
+			nl++;
+		}
+	}
+	double q = plenum_model_omega(m) * kin / loss;
+	early = sqrt(early / (double)(ne ? ne : 1));
+	late = sqrt(late / (double)(nl ? nl : 1));
+	printf("#   the jets' drag alone: Q %.0f over the first 3 minutes; rms speed %.3g m/s in minutes "
+	       "1-3, %.3g m/s in the last 2\n", q, early, late);
+	CHECK_MSG(loss > 0.0 && q < 200.0, "Q of the jets' drag %.1f", q);
+	CHECK_MSG(late < 1e-4 * early, "rms speed %.3g m/s late against %.3g m/s early", late, early);
+	plenum_trajectory_free(&t);
+	plenum_model_free(m);
+	plenum_design_free(&d);
+}
+
 int main(void)
 {
 	RUN(test_table);
@@ -598,5 +653,6 @@ int main(void)
 	RUN(test_calibration_round_trip);
 	RUN(test_energy_budget);
 	RUN(test_power_columns);
+	RUN(test_jets_drag_to_rest);
 	return HARNESS_END();
 }
