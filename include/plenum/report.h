@@ -107,6 +107,21 @@ typedef struct {
 	int compared;
 	double sim_x0, sim_y0;     /* release of the comparison run (the farthest tracked point) */
 	plenum_ks_result ks;       /* measured against simulated r */
+	/* The drive the tracked motion needs (docs/track.md), with a design:
+	 * when the frames resolve the swing (at least 8 a period of the
+	 * design's pendulum: drive_resolved 1, else 0 and the rest 0), the
+	 * speed by central differences over three consecutive frames, the
+	 * pendulum's own energy (plenum_model_pendulum_energy) averaged over the
+	 * first and the last third of those frames, and what the air's damping
+	 * at quality factor track_q (the design's ring-down when
+	 * track_q_measured, else PLENUM_DRIVEN_Q) takes from the motion: the
+	 * net power the jets put in to keep it up, while its energy holds. */
+	int drive_resolved, track_q_measured;
+	size_t track_speeds;       /* frames with a speed */
+	double track_speed_rms;    /* m/s */
+	double track_energy_first, track_energy_last; /* J */
+	double track_q;
+	double track_damping_power; /* W */
 } plenum_report_summary;
 
 /* Runs every simulation a report needs: for a design d (may be NULL when

@@ -502,6 +502,50 @@ static int track_part(plenum_report *r, const plenum_tracked_run *tr, task *task
 	return 0;
 }
 
+/* The tracked motion's speed and energy, and what the air's damping takes
+ * from it (plenum_report_summary's drive fields).  A frame counts when
+ * its neighbours on both sides were tracked. */
+static void track_drive(plenum_report *r)
+{
+	const plenum_tracked_run *tr = &r->tr;
+	plenum_report_summary *s = &r->s;
+	double period = plenum_model_period(r->m);
+	if (!(tr->interval <= period / 8.0))
+		return;
+	size_t n = 0;
+	for (size_t i = 1; i + 1 < tr->n; i++)
+		n += tr->frame[i - 1] + 1 == tr->frame[i] && tr->frame[i] + 1 == tr->frame[i + 1];
+	if (n < 3)
+		return;
+	double h2 = 2.0 * tr->interval, v2 = 0.0, e[2] = {0.0, 0.0};
+	size_t k = 0, ne[2] = {0, 0};
+	for (size_t i = 1; i + 1 < tr->n; i++) {
+		if (!(tr->frame[i - 1] + 1 == tr->frame[i] && tr->frame[i] + 1 == tr->frame[i + 1]))
+			continue;
+		double vx = (tr->x[i + 1] - tr->x[i - 1]) / h2, vy = (tr->y[i + 1] - tr->y[i - 1]) / h2;
+		v2 += vx * vx + vy * vy;
+		double own = plenum_model_pendulum_energy(r->m, tr->x[i], tr->y[i], vx, vy);
+		if (3 * k < n) {
+			e[0] += own;
+			ne[0]++;
+		} else if (3 * k >= 2 * n) {
+			e[1] += own;
+			ne[1]++;
+		}
+		k++;
+	}
+	double q = plenum_design_quality(&r->d);
+	s->track_q_measured = q > 0.0;
+	s->track_q = q > 0.0 ? q : PLENUM_DRIVEN_Q;
+	s->drive_resolved = 1;
+	s->track_speeds = n;
+	s->track_speed_rms = sqrt(v2 / (double)n);
+	s->track_energy_first = e[0] / (double)ne[0];
+	s->track_energy_last = e[1] / (double)ne[1];
+	s->track_damping_power =
+	    plenum_model_mass(r->m) * plenum_model_omega(r->m) / s->track_q * v2 / (double)n;
+}
+
 static void track_analysis(plenum_report *r, int *rc)
 {
 	plenum_tracked_run *tr = &r->tr;
@@ -522,6 +566,7 @@ static void track_analysis(plenum_report *r, int *rc)
 	s->tdr_sd = r->thdr.sd;
 	if (!s->compared)
 		return;
+	track_drive(r);
 	size_t n = r->cr.n;
 	r->sr = malloc((n ? n : 1) * sizeof *r->sr);
 	if (!r->sr) {

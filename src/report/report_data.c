@@ -281,6 +281,16 @@ static void track_data(datafiles *fs, const plenum_report *r)
 		kv_num(fs, b, "ks_d", s->ks.d, "");
 		kv_num(fs, b, "ks_p", s->ks.p, "");
 		kv_num(fs, b, "ks_at", s->ks.x, "m");
+		kv_num(fs, b, "drive_resolved", (double)s->drive_resolved, "");
+		if (s->drive_resolved) {
+			kv_num(fs, b, "speed_frames", (double)s->track_speeds, "");
+			kv_num(fs, b, "speed_rms", s->track_speed_rms, "m/s");
+			kv_num(fs, b, "energy_first_third", s->track_energy_first, "J");
+			kv_num(fs, b, "energy_last_third", s->track_energy_last, "J");
+			kv_num(fs, b, "damping_q", s->track_q, "");
+			kv_num(fs, b, "damping_q_measured", (double)s->track_q_measured, "");
+			kv_num(fs, b, "damping_power", s->track_damping_power, "W");
+		}
 	}
 	snprintf(header, sizeof header, "frame\tt_s\tx_%s\ty_%s\n", u, u);
 	b = df_new(fs, "fig03_positions.tsv", header);

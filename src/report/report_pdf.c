@@ -986,7 +986,7 @@ static void page_track_summary(pdf *p)
 	const plenum_report_summary *s = &r->s;
 	const char *u = tr->metric ? "mm" : "px";
 	double f = tr->metric ? MM : 1.0;
-	char v[16][128];
+	char v[17][128];
 	page_begin(p, "Tracked run: summary");
 	double y = caption(p, 86,
 	                   "The tip of a filmed pendulum, as `plenum track` found it frame by frame%s%s%s. "
@@ -1035,11 +1035,51 @@ static void page_track_summary(pdf *p)
 	for (size_t i = 0; i < sizeof cmp / sizeof cmp[0]; i++)
 		y = row(p, y, c2, 2, cmp[i], 0, 9, PLENUM_BLACK);
 	y += 4;
-	caption(p, y,
-	        "Successive positions of a pendulum are not independent samples, so the p-value is "
-	        "only a guide; D, the largest gap between the two distribution functions, is the "
-	        "measure. The simulation knows nothing of the real device's friction and air supply "
-	        "beyond the design's parameters (first page).");
+	y = caption(p, y,
+	            "Successive positions of a pendulum are not independent samples, so the p-value is "
+	            "only a guide; D, the largest gap between the two distribution functions, is the "
+	            "measure. The simulation knows nothing of the real device's friction and air "
+	            "supply beyond the design's parameters (first page).");
+	y += 8;
+	y = heading(p, y, "The drive that keeps it going");
+	double period = plenum_model_period(r->m);
+	if (!s->drive_resolved) {
+		caption(p, y,
+		        "Frames every %g s do not resolve the %.3g s swing, so the tip's speed and the "
+		        "power that keeps it going are not measured. Track frames at %.0f per second or "
+		        "more (ffmpeg's fps=) to measure them.",
+		        tr->interval, period, ceil(8.0 / period));
+		return;
+	}
+	const char *drv[][2] = {
+		{"speed", fmt(v[13], 128, "rms %.3g mm/s (central differences over %zu frames)",
+		              s->track_speed_rms * MM, s->track_speeds)},
+		{"the pendulum's own energy", fmt(v[14], 128, "%.3g uJ over the first third, %.3g uJ "
+		                                  "over the last", s->track_energy_first * 1e6,
+		                                  s->track_energy_last * 1e6)},
+		{"the air's damping", fmt(v[15], 128, "Q %.4g (%s)", s->track_q,
+		                          s->track_q_measured ? "the design's measured ring-down"
+		                                              : "the cone's air drag; no ring-down measured")},
+		{"what it takes from the motion", fmt(v[16], 128, "%.3g nW", s->track_damping_power * 1e9)},
+	};
+	for (size_t i = 0; i < sizeof drv / sizeof drv[0]; i++)
+		y = row(p, y, c2, 2, drv[i], 0, 9, PLENUM_BLACK);
+	y += 4;
+	double ratio = s->track_energy_last / s->track_energy_first;
+	if (ratio > 0.8 && ratio < 1.25)
+		caption(p, y,
+		        "The energy holds (the last third has %.0f %% of the first's), so the jets put "
+		        "in, net of their own drag, about what the air's damping takes. plenum's models "
+		        "do not: the driven model comes to rest (docs/driven.md). This power is what a "
+		        "model of the device must reproduce.",
+		        100.0 * ratio);
+	else
+		caption(p, y,
+		        "The energy %s to %.0f %% of the first third's, so the jets put in %s than the "
+		        "air's damping takes: the motion is %s. Where it holds, the damping's take is "
+		        "the power a model of the device must reproduce (docs/driven.md).",
+		        ratio < 1.0 ? "falls" : "rises", 100.0 * ratio, ratio < 1.0 ? "less" : "more",
+		        ratio < 1.0 ? "dying down" : "growing");
 }
 
 /* The tracked series with NaN where frames are missing, so lines break. */

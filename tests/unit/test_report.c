@@ -421,6 +421,98 @@ static void test_report_track(void)
 	plenum_design_free(&d);
 }
 
+/* The drive a tracked run needs: filmed at 50 frames per second, a
+ * damped free swing (the air off, Q 400) gives the speed, the pendulum's
+ * own energy and the air's take from it within 0.5 % of the simulation's
+ * own; at the paper's 2 frames per second they are not measured. */
+static void test_report_track_drive(void)
+{
+	plenum_design d;
+	CHECK(plenum_design_load(&d, ROOT_DESIGN, NULL) == 0);
+	plenum_model *m = NULL;
+	plenum_model_options mo = PLENUM_MODEL_OPTIONS_INIT;
+	mo.pressure = 0.0;
+	mo.damping_q = PLENUM_DRIVEN_Q;
+	CHECK(plenum_model_new(&m, &d, &mo) == 0);
+	plenum_trajectory t = PLENUM_TRAJECTORY_INIT;
+	plenum_run_options ro = PLENUM_RUN_OPTIONS_INIT;
+	plenum_stop why;
+	ro.duration = 120.0;
+	ro.sample = 0.02;
+	ro.x0 = 0.03;
+	ro.y0 = -0.01;
+	CHECK(plenum_run(&t, NULL, m, &ro, &why) == 0);
+	plenum_buf csv = PLENUM_BUF_INIT;
+	plenum_buf_puts(&csv, "frame,t,x_px,y_px,r_px,x_mm,y_mm,r_mm,status\n");
+	for (size_t i = 0; i < t.n; i++) {
+		double r = hypot(t.x[i], t.y[i]);
+		plenum_buf_printf(&csv, "%zu,%.2f,%.3f,%.3f,%.3f,%.6f,%.6f,%.6f,ok\n", i + 1, t.t[i],
+		                  t.x[i] * 4e3, t.y[i] * 4e3, r * 4e3, t.x[i] * 1e3, t.y[i] * 1e3,
+		                  r * 1e3);
+	}
+	plenum_tracked_run tr = PLENUM_TRACKED_RUN_INIT;
+	CHECK(plenum_tracked_run_parse(&tr, csv.data, csv.len, "film.csv") == 0);
+	/* The truth over the same frames, those with both neighbours. */
+	size_t n = t.n - 2;
+	double v2 = 0.0, e0 = 0.0, e1 = 0.0;
+	size_t n0 = 0, n1 = 0;
+	for (size_t k = 0; k < n; k++) {
+		size_t i = k + 1;
+		v2 += t.vx[i] * t.vx[i] + t.vy[i] * t.vy[i];
+		double own = plenum_model_pendulum_energy(m, t.x[i], t.y[i], t.vx[i], t.vy[i]);
+		if (3 * k < n) {
+			e0 += own;
+			n0++;
+		} else if (3 * k >= 2 * n) {
+			e1 += own;
+			n1++;
+		}
+	}
+	double p_true = plenum_model_mass(m) * plenum_model_omega(m) / PLENUM_DRIVEN_Q * v2 / (double)n;
+	plenum_report_options o = short_options();
+	o.duration = 120.0;
+	plenum_report *r = NULL;
+	CHECK(plenum_report_new(&r, &d, &tr, &o) == 0);
+	if (r) {
+		const plenum_report_summary *s = plenum_report_get_summary(r);
+		printf("#   tracked at 50 frames/s: rms speed %.5g m/s (true %.5g), energy %.5g -> %.5g uJ "
+		       "(true %.5g -> %.5g), the air's take %.5g nW (true %.5g)\n",
+		       s->track_speed_rms, sqrt(v2 / (double)n), s->track_energy_first * 1e6,
+		       s->track_energy_last * 1e6, e0 / (double)n0 * 1e6, e1 / (double)n1 * 1e6,
+		       s->track_damping_power * 1e9, p_true * 1e9);
+		CHECK(s->drive_resolved);
+		CHECK(!s->track_q_measured);
+		CHECK_EQ_INT(s->track_speeds, n);
+		CHECK_NEAR(s->track_speed_rms, sqrt(v2 / (double)n), 5e-3 * sqrt(v2 / (double)n));
+		CHECK_NEAR(s->track_energy_first, e0 / (double)n0, 5e-3 * e0 / (double)n0);
+		CHECK_NEAR(s->track_energy_last, e1 / (double)n1, 5e-3 * e1 / (double)n1);
+		CHECK_NEAR(s->track_damping_power, p_true, 5e-3 * p_true);
+		/* The swing decays: the energy of the last third is below the first's. */
+		CHECK(s->track_energy_last < 0.9 * s->track_energy_first);
+		plenum_buf a = PLENUM_BUF_INIT;
+		CHECK(plenum_report_pdf(r, &a) == 0);
+		plenum_buf_free(&a);
+	}
+	plenum_report_free(r);
+	plenum_tracked_run_free(&tr);
+	plenum_buf_free(&csv);
+	/* Two frames a second do not resolve a 1.2 s swing. */
+	make_track(&tr, &d, 1);
+	r = NULL;
+	o.duration = 200.0;
+	CHECK(plenum_report_new(&r, &d, &tr, &o) == 0);
+	if (r) {
+		const plenum_report_summary *s = plenum_report_get_summary(r);
+		CHECK(!s->drive_resolved);
+		CHECK(s->track_damping_power == 0.0);
+	}
+	plenum_report_free(r);
+	plenum_tracked_run_free(&tr);
+	plenum_trajectory_free(&t);
+	plenum_model_free(m);
+	plenum_design_free(&d);
+}
+
 static void test_report_refuses(void)
 {
 	plenum_design d;
@@ -458,6 +550,7 @@ int main(void)
 	RUN(test_report_design);
 	RUN(test_report_a4_without_date);
 	RUN(test_report_track);
+	RUN(test_report_track_drive);
 	RUN(test_report_refuses);
 	plenum_plot_release_caches(); /* fontconfig's caches, for the leak checkers */
 	return HARNESS_END();
