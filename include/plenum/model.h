@@ -62,9 +62,10 @@ typedef struct {
  * of height (the spreading rate of a turbulent round jet). */
 #define PLENUM_CONE_GAP 0.005
 #define PLENUM_JET_SPREAD 0.094
-/* A round jet's mass flux over the hole's, per hole diameter of height: its
- * entrainment (Ricou and Spalding 1961), which sets the jets' drag on the
- * moving cone in the driven model. */
+/* A round jet's mass flux over the hole's, per jet diameter (at the vena
+ * contracta, d sqrt(Cd / Cv)) of height: its entrainment (Ricou and
+ * Spalding 1961), which sets the jets' drag on the moving cone in the
+ * driven model. */
 #define PLENUM_JET_ENTRAIN 0.32
 /* The quality factor the driven model takes when a design has no measured
  * ring-down: the quadratic air drag on the cone at a 30 mm swing

@@ -1044,11 +1044,16 @@ static void page_track_summary(pdf *p)
 	y = heading(p, y, "The drive that keeps it going");
 	double period = plenum_model_period(r->m);
 	if (!s->drive_resolved) {
-		caption(p, y,
-		        "Frames every %g s do not resolve the %.3g s swing, so the tip's speed and the "
-		        "power that keeps it going are not measured. Track frames at %.0f per second or "
-		        "more (ffmpeg's fps=) to measure them.",
-		        tr->interval, period, ceil(8.0 / period));
+		if (!(tr->interval <= period / 8.0))
+			caption(p, y,
+			        "Frames every %g s do not resolve the %.3g s swing, so the tip's speed and "
+			        "the power that keeps it going are not measured. Track frames at %.0f per "
+			        "second or more (ffmpeg's fps=) to measure them.",
+			        tr->interval, period, ceil(8.0 / period));
+		else
+			caption(p, y,
+			        "Fewer than 3 frames have tracked frames on both sides, so the tip's speed "
+			        "and the power that keeps it going are not measured.");
 		return;
 	}
 	const char *drv[][2] = {
@@ -1066,7 +1071,12 @@ static void page_track_summary(pdf *p)
 		y = row(p, y, c2, 2, drv[i], 0, 9, PLENUM_BLACK);
 	y += 4;
 	double ratio = s->track_energy_last / s->track_energy_first;
-	if (ratio > 0.8 && ratio < 1.25)
+	if (!(s->track_energy_first > 0.0) || !isfinite(ratio))
+		caption(p, y,
+		        "The tip did not move over the first third, so there is no motion to keep up "
+		        "there. Where the energy holds, the damping's take is the power a model of the "
+		        "device must reproduce (docs/driven.md).");
+	else if (ratio > 0.8 && ratio < 1.25)
 		caption(p, y,
 		        "The energy holds (the last third has %.0f %% of the first's), so the jets put "
 		        "in, net of their own drag, about what the air's damping takes. plenum's models "

@@ -452,10 +452,12 @@ int plenum_model_new(plenum_model **out, const plenum_design *d, const plenum_mo
 			m->apex_inv[j] = 1.0 / w_apex;
 			m->rim0[j] = m->rc - w_rim;
 			m->rim_inv[j] = 1.0 / (2.0 * w_rim);
-			/* A round jet's mass flux grows by entrainment as 0.32 z / d
-			 * times the hole's (Ricou and Spalding 1961), from a few
-			 * diameters up; below that it is the hole's own. */
-			m->entrain[j] = m->hd[j] > 0.0 ? PLENUM_JET_ENTRAIN / m->hd[j] : 0.0;
+			/* A round jet's mass flux grows by entrainment as 0.32 z / d_e
+			 * times the hole's (Ricou and Spalding 1961), d_e the jet's
+			 * own diameter at the vena contracta, d sqrt(Cd / Cv); nearer
+			 * the hole it is the hole's own. */
+			double de = m->hd[j] * sqrt(d->air.discharge / PLENUM_JET_CV);
+			m->entrain[j] = de > 0.0 ? PLENUM_JET_ENTRAIN / de : 0.0;
 			widest = fmax(widest, w_rim);
 		}
 		m->sup2 = (m->rc + widest) * (m->rc + widest);
@@ -562,8 +564,9 @@ void plenum_model_power(const plenum_model *m, double x, double y, double vx, do
 	*jets = m->mass * (sx * vx + sy * vy) + 0.0;
 	/* The damping's loss: the linear damping's, and the driven model's
 	 * jets' drag, v . g v. */
-	double drag = vx * (g[0] * vx + g[1] * vy) + vy * (g[1] * vx + g[2] * vy);
-	*damping = m->mass * (m->gamma * (vx * vx + vy * vy) + drag);
+	*damping = m->mass * m->gamma * (vx * vx + vy * vy);
+	if (m->kind == PLENUM_MODEL_DRIVEN)
+		*damping += m->mass * (vx * (g[0] * vx + g[1] * vy) + vy * (g[1] * vx + g[2] * vy));
 }
 
 double plenum_model_pendulum_energy(const plenum_model *m, double x, double y, double vx,

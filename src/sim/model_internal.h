@@ -34,7 +34,8 @@ struct plenum_model {
 	 * cot(a) over the jet's speed at the hole (s/m, 0 with the air off),
 	 * cot(a) and the apex's gap for the height where a jet meets the cone,
 	 * and per hole the entrainment's growth of the jet's mass flux per
-	 * metre of height, 0.32 / d. */
+	 * metre of height, 0.32 / d_e (d_e the jet's diameter at the vena
+	 * contracta). */
 	double drag_coef, cot_a, *entrain;
 	double pressure; /* Pa absolute, the plenum pressure the jets see */
 	double wells;    /* J, sum of F_i r_cone (bounds the paper model's wells) */

@@ -486,14 +486,17 @@ static void test_driven_jet(void)
 /* The driven model's jets drag the moving cone: the mass flux the cone
  * catches, grown by entrainment to the height where the jet meets it,
  * times cos^2 a, acting on the velocity along the line to the hole and not
- * across it (docs/driven.md); over the apex on every direction alike; and
- * nothing with the air off. */
+ * across it (docs/driven.md); over the apex on every direction alike,
+ * blended with the one-sided drag by the apex's share; and nothing with
+ * the air off.  The hole sits off both axes, so the matrix's off-diagonal
+ * term counts. */
 static void test_jet_drag(void)
 {
 	plenum_design d;
 	device(&d);
 	plenum_design_clear_holes(&d);
-	plenum_design_add_hole(&d, 1, 0.010, 0.0, 30);
+	const double hx = 0.006, hy = 0.008; /* 10 mm from the rest point */
+	plenum_design_add_hole(&d, 1, hx, hy, 30);
 	plenum_model *md = NULL, *off = NULL;
 	plenum_model_options o = PLENUM_MODEL_OPTIONS_INIT;
 	o.kind = PLENUM_MODEL_DRIVEN;
@@ -503,36 +506,52 @@ static void test_jet_drag(void)
 	if (!md || !off)
 		goto done;
 	double a = d.pendulum.cone_half_angle, dia = plenum_hole_diameter(&d.holes[0]);
+	double de = dia * sqrt(d.air.discharge / PLENUM_JET_CV); /* the vena contracta */
 	double dp = d.air.plenum_pressure - d.air.ambient_pressure;
 	double u0 = PLENUM_JET_CV * sqrt(2.0 * dp / d.air.density);
-	/* At the rest point, 10 mm from the hole: past the apex's fade and
-	 * inside the rim's, where the push is the whole jet's. */
+	const double ux = hx / 0.010, uy = hy / 0.010; /* toward the hole */
+	const double v = 0.01;
+	/* At the rest point: past the apex's fade and inside the rim's, where
+	 * the push is the whole jet's. */
 	double ax, ay, bx, by, push;
-	plenum_model_accel(md, 0, 0, 0, 0, &push, &ay);
-	push = fabs(push);
+	plenum_model_accel(md, 0, 0, 0, 0, &ax, &ay);
+	push = hypot(ax, ay);
 	double z = PLENUM_CONE_GAP + 0.010 / tan(a);
-	double want = push / tan(a) / u0 * fmax(1.0, PLENUM_JET_ENTRAIN * z / dia);
+	double g = push / tan(a) / u0 * fmax(1.0, PLENUM_JET_ENTRAIN * z / de);
 	printf("#   the jet's drag 10 mm from a #30 hole at %.0f Pa: %.4g /s (jet %.3g m/s, entrainment %.3g); "
 	       "the air's at Q 400: %.4g /s\n",
-	       dp, want, u0, PLENUM_JET_ENTRAIN * z / dia, plenum_model_omega(md) / PLENUM_DRIVEN_Q);
-	plenum_model_accel(md, 0, 0, 0, 0, &ax, &ay);
-	plenum_model_accel(md, 0, 0, 0.01, 0, &bx, &by);
-	CHECK_NEAR((bx - ax) / 0.01, -want, 1e-9 * want);
-	CHECK_NEAR(by - ay, 0.0, 1e-15);
-	plenum_model_accel(md, 0, 0, 0, 0.01, &bx, &by);
-	CHECK_NEAR(bx - ax, 0.0, 1e-15);
-	CHECK_NEAR(by - ay, 0.0, 1e-15);
+	       dp, g, u0, PLENUM_JET_ENTRAIN * z / de, plenum_model_omega(md) / PLENUM_DRIVEN_Q);
+	/* Along the line to the hole: -g v along it. */
+	plenum_model_accel(md, 0, 0, v * ux, v * uy, &bx, &by);
+	CHECK_NEAR(bx - ax, -g * v * ux, 1e-9 * g * v);
+	CHECK_NEAR(by - ay, -g * v * uy, 1e-9 * g * v);
+	/* Across it: nothing. */
+	plenum_model_accel(md, 0, 0, -v * uy, v * ux, &bx, &by);
+	CHECK_NEAR(bx - ax, 0.0, 1e-12 * g * v);
+	CHECK_NEAR(by - ay, 0.0, 1e-12 * g * v);
 	/* Over the hole's centre the jet meets the apex all round: half the
 	 * drag on each direction, at the apex's height. */
-	double ax0, ay0;
-	plenum_model_accel(md, 0.010, 0, 0, 0, &ax0, &ay0);
-	double want0 = push / tan(a) / u0 * fmax(1.0, PLENUM_JET_ENTRAIN * PLENUM_CONE_GAP / dia);
-	plenum_model_accel(md, 0.010, 0, 0.01, 0, &bx, &by);
-	CHECK_NEAR((bx - ax0) / 0.01, -0.5 * want0, 1e-9 * want0);
-	plenum_model_accel(md, 0.010, 0, 0, 0.01, &bx, &by);
-	CHECK_NEAR((by - ay0) / 0.01, -0.5 * want0, 1e-9 * want0);
+	double g0 = push / tan(a) / u0 * fmax(1.0, PLENUM_JET_ENTRAIN * PLENUM_CONE_GAP / de);
+	plenum_model_accel(md, hx, hy, 0, 0, &ax, &ay);
+	plenum_model_accel(md, hx, hy, v, 0, &bx, &by);
+	CHECK_NEAR((bx - ax) / v, -0.5 * g0, 1e-9 * g0);
+	CHECK_NEAR(by - ay, 0.0, 1e-12 * g0 * v);
+	plenum_model_accel(md, hx, hy, 0, v, &bx, &by);
+	CHECK_NEAR((by - ay) / v, -0.5 * g0, 1e-9 * g0);
+	/* Half-way through the apex's fade, t = 0.5 and the share q = 0.75:
+	 * q + (1 - q) / 2 of the drag along the line, (1 - q) / 2 across. */
+	double w_apex = 1.2 * (0.5 * dia + PLENUM_JET_SPREAD * PLENUM_CONE_GAP);
+	double rho = 0.5 * w_apex, px = hx - rho * ux, py = hy - rho * uy;
+	double gh = push / tan(a) / u0 *
+	            fmax(1.0, PLENUM_JET_ENTRAIN * (PLENUM_CONE_GAP + rho / tan(a)) / de);
+	plenum_model_accel(md, px, py, 0, 0, &ax, &ay);
+	plenum_model_accel(md, px, py, v * ux, v * uy, &bx, &by);
+	CHECK_NEAR((bx - ax) * ux + (by - ay) * uy, -(0.75 + 0.125) * gh * v, 1e-9 * gh * v);
+	CHECK_NEAR((bx - ax) * -uy + (by - ay) * ux, 0.0, 1e-12 * gh * v);
+	plenum_model_accel(md, px, py, -v * uy, v * ux, &bx, &by);
+	CHECK_NEAR((bx - ax) * -uy + (by - ay) * ux, -0.125 * gh * v, 1e-9 * gh * v);
 	/* With the air off the moving cone feels nothing but gravity. */
-	plenum_model_accel(off, 0, 0, 0.01, 0.01, &bx, &by);
+	plenum_model_accel(off, 0, 0, v, v, &bx, &by);
 	CHECK(bx == 0.0 && by == 0.0);
 done:
 	plenum_model_free(md);

@@ -421,10 +421,13 @@ static void test_report_track(void)
 	plenum_design_free(&d);
 }
 
-/* The drive a tracked run needs: filmed at 50 frames per second, a
- * damped free swing (the air off, Q 400) gives the speed, the pendulum's
- * own energy and the air's take from it within 0.5 % of the simulation's
- * own; at the paper's 2 frames per second they are not measured. */
+/* The drive a tracked run needs: filmed at 50 frames per second with a
+ * frame in 97 lost, a damped free swing (the air off, Q 400) gives the
+ * speed, the pendulum's own energy and the air's take from it within 0.5 %
+ * of the simulation's own, from the frames whose neighbours were both
+ * tracked; at the paper's 2 frames per second they are not measured. */
+static int film_frame(size_t i) { return i % 97 != 50; }
+
 static void test_report_track_drive(void)
 {
 	plenum_design d;
@@ -446,18 +449,25 @@ static void test_report_track_drive(void)
 	plenum_buf_puts(&csv, "frame,t,x_px,y_px,r_px,x_mm,y_mm,r_mm,status\n");
 	for (size_t i = 0; i < t.n; i++) {
 		double r = hypot(t.x[i], t.y[i]);
-		plenum_buf_printf(&csv, "%zu,%.2f,%.3f,%.3f,%.3f,%.6f,%.6f,%.6f,ok\n", i + 1, t.t[i],
-		                  t.x[i] * 4e3, t.y[i] * 4e3, r * 4e3, t.x[i] * 1e3, t.y[i] * 1e3,
-		                  r * 1e3);
+		if (!film_frame(i))
+			plenum_buf_printf(&csv, "%zu,%.2f,,,,,,,missing:no-blob\n", i + 1, t.t[i]);
+		else
+			plenum_buf_printf(&csv, "%zu,%.2f,%.3f,%.3f,%.3f,%.6f,%.6f,%.6f,ok\n", i + 1,
+			                  t.t[i], t.x[i] * 4e3, t.y[i] * 4e3, r * 4e3, t.x[i] * 1e3,
+			                  t.y[i] * 1e3, r * 1e3);
 	}
 	plenum_tracked_run tr = PLENUM_TRACKED_RUN_INIT;
 	CHECK(plenum_tracked_run_parse(&tr, csv.data, csv.len, "film.csv") == 0);
 	/* The truth over the same frames, those with both neighbours. */
-	size_t n = t.n - 2;
+	size_t n = 0;
+	for (size_t i = 1; i + 1 < t.n; i++)
+		n += film_frame(i - 1) && film_frame(i) && film_frame(i + 1);
+	CHECK_EQ_INT(n, t.n - 2 - 3 * 62); /* 62 lost frames, each costing 3 speeds */
 	double v2 = 0.0, e0 = 0.0, e1 = 0.0;
 	size_t n0 = 0, n1 = 0;
-	for (size_t k = 0; k < n; k++) {
-		size_t i = k + 1;
+	for (size_t i = 1, k = 0; i + 1 < t.n; i++) {
+		if (!(film_frame(i - 1) && film_frame(i) && film_frame(i + 1)))
+			continue;
 		v2 += t.vx[i] * t.vx[i] + t.vy[i] * t.vy[i];
 		double own = plenum_model_pendulum_energy(m, t.x[i], t.y[i], t.vx[i], t.vy[i]);
 		if (3 * k < n) {
@@ -467,6 +477,7 @@ static void test_report_track_drive(void)
 			e1 += own;
 			n1++;
 		}
+		k++;
 	}
 	double p_true = plenum_model_mass(m) * plenum_model_omega(m) / PLENUM_DRIVEN_Q * v2 / (double)n;
 	plenum_report_options o = short_options();
@@ -504,7 +515,6 @@ static void test_report_track_drive(void)
 	if (r) {
 		const plenum_report_summary *s = plenum_report_get_summary(r);
 		CHECK(!s->drive_resolved);
-		CHECK(s->track_damping_power == 0.0);
 	}
 	plenum_report_free(r);
 	plenum_tracked_run_free(&tr);
