@@ -502,6 +502,12 @@ static int track_part(plenum_report *r, const plenum_tracked_run *tr, task *task
 	return 0;
 }
 
+/* Whether position i of the track has tracked frames on both sides. */
+static int between_neighbours(const plenum_tracked_run *tr, size_t i)
+{
+	return tr->frame[i - 1] + 1 == tr->frame[i] && tr->frame[i] + 1 == tr->frame[i + 1];
+}
+
 /* The tracked motion's speed and energy, and what the air's damping takes
  * from it (plenum_report_summary's drive fields).  A frame counts when
  * its neighbours on both sides were tracked. */
@@ -514,13 +520,13 @@ static void track_drive(plenum_report *r)
 		return;
 	size_t n = 0;
 	for (size_t i = 1; i + 1 < tr->n; i++)
-		n += tr->frame[i - 1] + 1 == tr->frame[i] && tr->frame[i] + 1 == tr->frame[i + 1];
+		n += (size_t)between_neighbours(tr, i);
 	if (n < 3)
 		return;
 	double h2 = 2.0 * tr->interval, v2 = 0.0, e[2] = {0.0, 0.0};
 	size_t k = 0, ne[2] = {0, 0};
 	for (size_t i = 1; i + 1 < tr->n; i++) {
-		if (!(tr->frame[i - 1] + 1 == tr->frame[i] && tr->frame[i] + 1 == tr->frame[i + 1]))
+		if (!between_neighbours(tr, i))
 			continue;
 		double vx = (tr->x[i + 1] - tr->x[i - 1]) / h2, vy = (tr->y[i + 1] - tr->y[i - 1]) / h2;
 		v2 += vx * vx + vy * vy;

@@ -536,7 +536,7 @@ void plenum_model_accel(const plenum_model *m, double x, double y, double vx, do
                         double *ax, double *ay)
 {
 	uint64_t sig;
-	double md2, g[3];
+	double md2, g[3] = {0.0, 0.0, 0.0};
 	plenum_model_accel_point_(m, x, y, ax, ay, &sig, &md2, g);
 	*ax -= m->gamma * vx + (g[0] * vx + g[1] * vy);
 	*ay -= m->gamma * vy + (g[1] * vx + g[2] * vy);
@@ -581,11 +581,8 @@ double plenum_model_pendulum_energy(const plenum_model *m, double x, double y, d
  * energy is this potential's, and it changes as the jets work. */
 static double driven_profile(const plenum_model *m, size_t j, double rho)
 {
-	double t = rho * m->apex_inv[j], s = t < 1.0 ? t * (2.0 - t) : 1.0;
-	double u = (rho - m->rim0[j]) * m->rim_inv[j];
-	if (u > 0.0)
-		s *= u >= 1.0 ? 0.0 : 1.0 - u * u * (3.0 - 2.0 * u);
-	return s;
+	double apex, rim = plenum_model_driven_shares_(m, j, rho, &apex);
+	return apex * rim;
 }
 
 static double driven_hill(const plenum_model *m, size_t j, double rho)

@@ -112,6 +112,19 @@ static inline int plenum_model_jet(const plenum_model *m, size_t j, double x, do
 	return 1;
 }
 
+/* The driven jet's shares at distance rho from hole j (docs/driven.md):
+ * *apex, near the apex, where the jet meets both sides of the cone and the
+ * net push grows from 0 as the far side's share shrinks; and the return
+ * value, the share the cone catches across its rim. */
+static inline double plenum_model_driven_shares_(const plenum_model *m, size_t j, double rho,
+                                                 double *apex)
+{
+	double t = rho * m->apex_inv[j];
+	*apex = t < 1.0 ? t * (2.0 - t) : 1.0;
+	double u = (rho - m->rim0[j]) * m->rim_inv[j];
+	return u > 0.0 ? (u >= 1.0 ? 0.0 : 1.0 - u * u * (3.0 - 2.0 * u)) : 1.0;
+}
+
 /* The driven model's push of hole j at (x, y), added to (*sx, *sy), and the
  * drag of its jet on the moving cone, added to the symmetric rate matrix
  * g (1/s: xx, xy, yy; the acceleration is -g v); returns whether the tip
@@ -124,13 +137,8 @@ static inline int plenum_model_jet_driven_(const plenum_model *m, size_t j, doub
 	double d2 = dx * dx + dy * dy;
 	if (!(d2 < m->sup2))
 		return d2 < m->rc2;
-	double rho = sqrt(d2);
-	/* Near the apex the jet meets both sides of the cone: the net push
-	 * grows from 0 as the share on the far side shrinks. */
-	double t = rho * m->apex_inv[j], q = t < 1.0 ? t * (2.0 - t) : 1.0;
-	/* Across the rim the cone catches less and less of the jet. */
-	double u = (rho - m->rim0[j]) * m->rim_inv[j];
-	double rim = u > 0.0 ? (u >= 1.0 ? 0.0 : 1.0 - u * u * (3.0 - 2.0 * u)) : 1.0;
+	double rho = sqrt(d2), q;
+	double rim = plenum_model_driven_shares_(m, j, rho, &q);
 	/* The jet's drag: the mass flux the cone catches, grown by entrainment
 	 * up to the height where the jet meets the cone, times cos^2 a, acts
 	 * on the velocity along the line to the hole; where the jet straddles
@@ -232,20 +240,18 @@ static inline void plenum_model_accel_driven_(const plenum_model *m, double x, d
 	*md2 = m->rc2;
 }
 
-/* The acceleration of whichever model m is, and the driven model's jets'
- * drag g (0 for the others), for the integrators that serve more than one;
- * the physical model's own hot paths call plenum_model_accel_grid and
- * plenum_model_accel_all directly. */
+/* The acceleration of whichever model m is, and for the driven model its
+ * jets' drag g (the other models have none and leave g as it is), for the
+ * integrators that serve more than one; the physical model's own hot paths
+ * call plenum_model_accel_grid and plenum_model_accel_all directly. */
 static inline void plenum_model_accel_point_(const plenum_model *m, double x, double y,
                                              double *ax, double *ay, uint64_t *sig, double *md2,
                                              double g[3])
 {
-	if (m->kind == PLENUM_MODEL_DRIVEN) {
+	if (m->kind == PLENUM_MODEL_DRIVEN)
 		plenum_model_accel_driven_(m, x, y, ax, ay, sig, md2, g);
-	} else {
+	else
 		plenum_model_accel_grid(m, x, y, ax, ay, sig, md2);
-		g[0] = g[1] = g[2] = 0.0;
-	}
 }
 
 #endif

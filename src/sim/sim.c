@@ -354,6 +354,7 @@ void plenum_verlet_resolve_end_(plenum_state *s, const plenum_model *m, double h
 
 static void start_common(plenum_state *s, const plenum_model *m)
 {
+	s->g[0] = s->g[1] = s->g[2] = 0.0;
 	plenum_model_accel_point_(m, s->x, s->y, &s->ax, &s->ay, &s->sig, &s->md2, s->g);
 }
 
