@@ -4,6 +4,10 @@
     python3 tools/cfd/sweep.py tables                          rewrite data/ from the results
     python3 tools/cfd/sweep.py status                          list done and pending cases
 
+With --motion before the command, the same for tools/cfd/motion/cases.tsv
+(the leaning cone and the transient case; results in build/cfd/results-motion,
+the table data/cfd-motion.tsv).
+
 Each case runs alone (one OpenFOAM process) in build/cfd/run/NAME and, when
 it finishes, writes build/cfd/results/NAME.tsv stamped with the hash of the
 case files (tools/cfd/hash.sh).  A rerun skips the cases whose result
@@ -19,15 +23,18 @@ sys.dont_write_bytecode = True
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 BUILD = os.environ.get("CFD_BUILD", os.path.join(ROOT, "build", "cfd"))
-RESULTS = os.path.join(BUILD, "results")
+MOTION = "--motion" in sys.argv[1:]
+RESULTS = os.path.join(BUILD, "results-motion" if MOTION else "results")
 RUN = os.path.join(BUILD, "run")
 DATA = os.path.join(ROOT, "data")
 RIM = 0.019
+# the directories whose files the hash covers, copied for a run
+SOURCES = ("case", "motion") if MOTION else ("case",)
 
 
 def case_hash():
-    return subprocess.run(["sh", os.path.join(HERE, "hash.sh")], check=True,
-                          capture_output=True, text=True).stdout.strip()
+    return subprocess.run(["sh", os.path.join(HERE, "hash.sh")] + (["motion"] if MOTION else []),
+                          check=True, capture_output=True, text=True).stdout.strip()
 
 
 def versions():
@@ -42,7 +49,7 @@ def versions():
 def cases():
     out = []
     cols = None
-    for line in open(os.path.join(HERE, "cases.tsv")):
+    for line in open(os.path.join(HERE, "motion", "cases.tsv") if MOTION else os.path.join(HERE, "cases.tsv")):
         line = line.rstrip("\n")
         if not line or line.startswith("#"):
             continue
@@ -110,8 +117,14 @@ def run(only=None):
     import shutil
     snap = os.path.join(BUILD, "case-" + h)
     if not os.path.isdir(snap):
-        shutil.copytree(os.path.join(HERE, "case"), snap + ".tmp",
-                        ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+        if MOTION:
+            os.makedirs(snap + ".tmp", exist_ok=True)
+            for d in SOURCES:
+                shutil.copytree(os.path.join(HERE, d), os.path.join(snap + ".tmp", d),
+                                ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+        else:
+            shutil.copytree(os.path.join(HERE, "case"), snap + ".tmp",
+                            ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
         os.replace(snap + ".tmp", snap)
     os.makedirs(RESULTS, exist_ok=True)
     os.makedirs(RUN, exist_ok=True)
@@ -138,9 +151,13 @@ def run(only=None):
         c = todo
         print(f"cfd: {time.strftime('%H:%M:%S')} {c['name']} starts", flush=True)
         gap = float(c["gap_mm"]) * 1e-3 if c["gap_mm"] != "-" else 0.0
-        p = subprocess.run([sys.executable, os.path.join(snap, "run.py"), RUN, c["name"],
-                            c["kind"], c["drill"], c["pressure_pa"], repr(gap), repr(rho),
-                            c["refine"], c["iterations"]], capture_output=True, text=True)
+        args = [RUN, c["name"], c["kind"], c["drill"], c["pressure_pa"], repr(gap), repr(rho),
+                c["refine"], c["iterations"]]
+        runner = os.path.join(snap, "run.py")
+        if MOTION:
+            args += [c["lean_x_deg"], c["lean_y_deg"], c["domain"], c["duration_s"]]
+            runner = os.path.join(snap, "motion", "run.py")
+        p = subprocess.run([sys.executable, runner] + args, capture_output=True, text=True)
         if p.returncode != 0:
             print(f"cfd: {c['name']} failed: {p.stderr.strip()}", flush=True)
             failed.add(c["name"])
@@ -149,6 +166,8 @@ def run(only=None):
                 f"# kind: {c['kind']}\n# drill: {c['drill']}\n# pressure_pa: {c['pressure_pa']}\n"
                 f"# gap_m: {gap!r}\n# rho_over_rc: {rho!r}\n# refine: {c['refine']}\n"
                 f"# used_for: {c['used_for']}\n")
+        if MOTION:
+            head += "".join(f"# {k}: {c[k]}\n" for k in ("lean_x_deg", "lean_y_deg", "domain", "duration_s"))
         atomic_write(os.path.join(RESULTS, c["name"] + ".tsv"), head + p.stdout)
         print(f"cfd: {time.strftime('%H:%M:%S')} {c['name']} done", flush=True)
         tables()
@@ -163,6 +182,8 @@ def fmt(v, digits=5):
 
 
 def tables():
+    if MOTION:
+        return motion_tables()
     h = case_hash()
     ofv, gmv = versions()
     os.makedirs(DATA, exist_ok=True)
@@ -235,6 +256,35 @@ def tables():
                        stdout=subprocess.DEVNULL)
 
 
+def motion_tables():
+    """data/cfd-motion.tsv: one row per finished case and quantity."""
+    h = case_hash()
+    ofv, gmv = versions()
+    txt = f"""# table: the leaning cone and the transient case (docs/cfd.md, docs/driven.md)
+# case_hash: {h}
+# case_files: tools/cfd/case/ and tools/cfd/motion/ (tools/cfd/hash.sh motion prints the hash)
+# openfoam: {ofv}
+# gmsh: {gmv}
+# lean_x_deg: the cone's axis turned about its apex in the offset's plane, positive tipping the rim away from the hole
+# lean_y_deg: turned across the offset, positive tipping the rim toward +y; domain full: no symmetry plane
+# forces over A dP as in data/jet-force.tsv (Fy across the offset); urans: pimpleFoam from the steady solution,
+#   statistics over the last two thirds of duration_s (mean, rms about it, the dominant frequency of the Hann-windowed force)
+# rerun: python3 tools/cfd/sweep.py --motion run [--only NAME]
+case\tkind\tdrill\tpressure_pa\trho_over_rc\trefine\tlean_x_deg\tlean_y_deg\tdomain\tquantity\tvalue
+"""
+    for c in cases():
+        r = read_result(c["name"])
+        if r is None or r.get("#case_hash") != h:
+            continue
+        for k, v in r.items():
+            if k.startswith("#"):
+                continue
+            txt += (f"{c['name']}\t{c['kind']}\t{c['drill']}\t{c['pressure_pa']}\t{float(r['#rho_over_rc']):.4g}"
+                    f"\t{c['refine']}\t{c['lean_x_deg']}\t{c['lean_y_deg']}\t{c['domain']}\t{k}\t{fmt(v, 6)}\n")
+    os.makedirs(DATA, exist_ok=True)
+    atomic_write(os.path.join(DATA, "cfd-motion.tsv"), txt)
+
+
 def status():
     h = case_hash()
     for c in cases():
@@ -244,6 +294,7 @@ def status():
 
 
 def main(argv):
+    argv = [a for a in argv if a != "--motion"]
     cmd = argv[0] if argv else "run"
     only = None
     if "--only" in argv:
@@ -255,7 +306,7 @@ def main(argv):
     elif cmd == "status":
         status()
     else:
-        sys.exit("usage: sweep.py [run [--only NAME,...]|tables|status]")
+        sys.exit("usage: sweep.py [--motion] [run [--only NAME,...]|tables|status]")
 
 
 if __name__ == "__main__":
