@@ -3,7 +3,7 @@
   <sheet width="9in" height="9in" thickness="3.175mm" material="polycarbonate"/>
   <array shape="rectangle" width="4in" height="4in" min-spacing="0.4in" drills="#40-#25"/>
   <pendulum length="445mm" mass="9g" rod-mass="6g" cone-radius="19mm" cone-half-angle="30deg"/>
-  <air supply="pressure" plenum-pressure="102500Pa" discharge="0.6" ambient-pressure="101000Pa" density="1.225kg/m3" gravity="9.8m/s2"/>
+  <air supply="pressure" plenum-pressure="102500Pa" discharge="0.7196" ambient-pressure="101000Pa" density="1.225kg/m3" gravity="9.8m/s2"/>
   <holes>
     <hole id="1" x="-21.44667085423202mm" y="31.794760662755674mm" drill="#28"/>
     <hole id="2" x="5.310201972987833mm" y="-4.093442026832703mm" drill="#36"/>

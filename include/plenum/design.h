@@ -58,6 +58,14 @@ typedef struct {
  * 6 g to the bit. */
 #define PLENUM_ROD_MASS_DEFAULT(mass) ((mass) - (mass) / 3.0)
 
+/* The CFD study's discharge coefficient of a #32 hole at 130 Pa, the mean
+ * over its offsets (docs/cfd.md, data/jet-force.tsv): the design's default. */
+#define PLENUM_JET_CD_CFD 0.7196
+/* A hole's discharge coefficient over #32's: the study's for #40 (0.7030),
+ * #32 and #25 (0.7295), linear in the diameter (m) between them and held
+ * outside.  A hole's Cd is the design's discharge times this. */
+double plenum_jet_discharge_ratio(double dia);
+
 typedef struct {
 	plenum_supply supply;    /* PLENUM_SUPPLY_FLOW: the paper's compressor behind a valve */
 	double plenum_pressure;  /* Pa absolute, a regulated supply's, 102500 */
@@ -65,7 +73,7 @@ typedef struct {
 	double density;          /* kg/m^3, 1.225 */
 	double gravity;          /* m/s^2, 9.8 */
 	double flow;             /* m^3/s, flow supply only; 3 cfm = 1.416e-3 */
-	double discharge;        /* the holes' discharge coefficient, 0.6 (orifice flow, jet force) */
+	double discharge;        /* the #32 holes' discharge coefficient, 0.7196 (the CFD study's; orifice flow, jet force) */
 	/* A factor on the derived or calibrated jet coefficient: 1 as built;
 	 * the robust score's draws set it (evaluate.h).  Not written to files. */
 	double jet_factor;
@@ -79,17 +87,22 @@ typedef struct {
 	/* The supply's real delivery, a factor on the stated flow,
 	 * log-uniform: 0.87-1.53 (2.6-4.6 cfm for the stated 3 cfm). */
 	double flow_lo, flow_hi;
-	/* A model factor on the derived jet coefficient, log-uniform: 0.6-2.4
-	 * (C 0.31-1.22 about the derived 0.509). */
+	/* A model factor on the derived jet coefficient, log-uniform:
+	 * 1 -+ 0.443, the CFD study's own uncertainty: its mesh error (the
+	 * finest two meshes differ by 8.5 %) and its largest discrepancy in
+	 * verification (the 1500 Pa jet's centreline 35.8 % below the
+	 * published at x/D 10), docs/cfd.md; C 0.30-0.77 about the study's
+	 * 0.536. */
 	double jet_lo, jet_hi;
-	/* The holes' discharge coefficient, uniform: 0.6-0.8. */
+	/* The holes' discharge coefficient, uniform: the study's 0.7196 -+
+	 * 0.069, its largest miss of the published Cd (#32 at 1500 Pa). */
 	double discharge_lo, discharge_hi;
 	/* The rod's share of the mass, uniform: 0-1 (k moves by 2 times). */
 	double rod_lo, rod_hi;
 } plenum_prior;
 #define PLENUM_PRIOR_INIT                                                                  \
-	{.flow_lo = 0.87, .flow_hi = 1.53, .jet_lo = 0.6, .jet_hi = 2.4, .discharge_lo = 0.6,   \
-	 .discharge_hi = 0.8, .rod_lo = 0.0, .rod_hi = 1.0}
+	{.flow_lo = 0.87, .flow_hi = 1.53, .jet_lo = 0.557, .jet_hi = 1.443, .discharge_lo = 0.650, \
+	 .discharge_hi = 0.789, .rod_lo = 0.0, .rod_hi = 1.0}
 
 /* Two bench measurements that fix the jet's strength and the damping
  * (`plenum calibrate`, docs/physics.md): with every hole but one taped over

@@ -77,17 +77,30 @@ double plenum_pendulum_stiffness(const plenum_pendulum *p, double gravity);
 /* kg: the mass at the tip that has the pendulum's moment of inertia about
  * the pivot, m_rod / 3 + m_tip. */
 double plenum_pendulum_effective_mass(const plenum_pendulum *p);
-/* The jet coefficient C of F = C A dP, the lateral force of one hole's jet
- * on the cone: from a calibration when the design has one, else derived
- * from the jet's momentum flux, 2 Cd Cv sin(a) cos(a) for half-angle a
- * (the paper's 2 sin(a) takes Cd = Cv = 1 and the jet turned wholly along
- * the cone). */
+/* The jet coefficient C of F = C A dP phi(rho), the lateral force of one
+ * hole's jet on the cone: from a calibration when the design has one,
+ * else the CFD study's, PLENUM_JET_C_CFD times Cd / PLENUM_JET_CD_CFD
+ * (docs/cfd.md; the control-volume estimate 2 Cd Cv sin(a) cos(a) gives
+ * 0.509 at Cd 0.6, the paper's 2 sin(a) 1.0). */
 double plenum_jet_coefficient(const plenum_design *d);
+/* The CFD study of one jet on the cone (docs/cfd.md): C as calibrate
+ * measures it, the push over A dP where the built pendulum (0.1322 N/m)
+ * settles over a #32 hole at 130 Pa, 3.6 mm off it.  The default C of an
+ * uncalibrated design is PLENUM_JET_C_CFD times its discharge over
+ * PLENUM_JET_CD_CFD (design.h), the study's #32 hole's. */
+#define PLENUM_JET_C_CFD 0.536
+/* The computed push across the offset, F / (C A dP) at s = rho / r_cone
+ * (either sign) and plenum pressure dp (Pa above ambient): the monotone
+ * cubic through the study's points, 0 from s 1.3 on, and 1 where the
+ * built pendulum settles (src/sim/profile.c). */
+double plenum_jet_profile(double dp, double s);
+/* The study's point k of the profile (0-12), F / (A dP) at dp and its s
+ * in *s; NaN for another k. */
+double plenum_jet_profile_knot(int k, double dp, double *s);
 /* The share of a jet's push that reaches the cone at distance rho (m) from
- * a hole of diameter dia (m), in [0, 1]: the physical model's fades over
- * the apex and across the rim (docs/driven.md).  plenum_jet_reach gives
- * the distance at which it falls to 0. */
-double plenum_jet_share(const plenum_design *d, double dia, double rho);
+ * its hole at plenum pressure dp: plenum_jet_profile.  plenum_jet_reach
+ * gives the distance at which it falls to 0 (1.3 r_cone, any drill). */
+double plenum_jet_share(const plenum_design *d, double dp, double rho);
 double plenum_jet_reach(const plenum_design *d, double dia);
 /* m^2: the design's holes' area in all. */
 double plenum_design_open_area(const plenum_design *d);
@@ -107,8 +120,9 @@ double plenum_design_quality(const plenum_design *d);
 double plenum_calibration_coefficient(const plenum_design *d, const plenum_calibration *c);
 /* The jet coefficients a calibration may imply: below 0.05 or above 5 no
  * jet can push (a unit slip is off by 10-100 times) and it is refused;
- * outside 0.3-1.2 it departs from the momentum-flux estimate and is
- * worth a warning. */
+ * 0.3-1.2 spans the CFD study's 0.536 and the paper's 1.0, where a
+ * reading typed in another unit is looked for.  (calibrate warns outside
+ * the prior's span about the derived C, docs/cfd.md.) */
 #define PLENUM_CALIBRATION_C_MIN 0.05
 #define PLENUM_CALIBRATION_C_MAX 5.0
 #define PLENUM_CALIBRATION_C_LOW 0.3

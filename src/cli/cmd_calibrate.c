@@ -258,10 +258,14 @@ int cmd_calibrate(int argc, char **argv)
 			          d.air.flow / (0.028316846592 / 60), pr->flow_lo, pr->flow_hi,
 			          pr->discharge_lo, pr->discharge_hi);
 	}
-	if (jet && (cj < PLENUM_CALIBRATION_C_LOW || cj > PLENUM_CALIBRATION_C_HIGH))
-		cli_error("warning: a jet coefficient of %.3f lies outside the %g-%g of the momentum-flux "
-		          "estimate (docs/physics.md): worth a second reading of the deflection and the "
-		          "manometer", cj, PLENUM_CALIBRATION_C_LOW, PLENUM_CALIBRATION_C_HIGH);
+	/* The prior's span about the derived C: the CFD study's own
+	 * uncertainty (docs/cfd.md). */
+	double clo = derived * d.prior.jet_lo, chi = derived * d.prior.jet_hi;
+	if (jet && (cj < clo || cj > chi))
+		cli_error("warning: a jet coefficient of %.3f lies outside the %.2f-%.2f that the CFD "
+		          "study allows about its %.3f (docs/cfd.md): worth a second reading of the "
+		          "deflection and the manometer; the measurement wins",
+		          cj, clo, chi, derived);
 	if (args.json) {
 		char dn[PLENUM_DRILL_NAME_MAX];
 		cli_json j;

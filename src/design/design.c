@@ -125,7 +125,7 @@ void plenum_design_init(plenum_design *d)
 	d->air.density = 1.225;
 	d->air.gravity = 9.8;
 	d->air.flow = 3 * 0.028316846592 / 60; /* 3 cfm, the paper's compressor */
-	d->air.discharge = 0.6;
+	d->air.discharge = PLENUM_JET_CD_CFD;
 	d->air.jet_factor = 1.0;
 	d->prior = (plenum_prior)PLENUM_PRIOR_INIT;
 	d->provenance.j_in_sample = NAN;
@@ -238,17 +238,37 @@ void plenum_region_half_extent(const plenum_region *reg, double *hx, double *hy)
 	}
 }
 
+double plenum_jet_discharge_ratio(double dia)
+{
+	/* The study's Cd of #40, #32 and #25 at 130 Pa (the mean over the
+	 * offsets, data/jet-force.tsv) over #32's, linear in the diameter
+	 * between them and held outside. */
+	static const double dd[3] = {0.098 * 0.0254, 0.116 * 0.0254, 0.1495 * 0.0254};
+	static const double cd[3] = {0.7030, PLENUM_JET_CD_CFD, 0.7295};
+	double c;
+	if (!(dia > dd[0]))
+		c = cd[0];
+	else if (dia < dd[1])
+		c = cd[0] + (cd[1] - cd[0]) * (dia - dd[0]) / (dd[1] - dd[0]);
+	else if (dia < dd[2])
+		c = cd[1] + (cd[2] - cd[1]) * (dia - dd[1]) / (dd[2] - dd[1]);
+	else
+		c = cd[2];
+	return c / PLENUM_JET_CD_CFD;
+}
+
 double plenum_design_plenum_pressure(const plenum_design *d)
 {
 	const plenum_air *a = &d->air;
 	if (a->supply != PLENUM_SUPPLY_FLOW)
 		return a->plenum_pressure;
 	/* Orifice equation for the open holes in parallel:
-	 * Q = Cd A sqrt(2 dP / rho), so dP = rho/2 (Q / (Cd A))^2. */
+	 * Q = sum Cd_i A_i sqrt(2 dP / rho), so dP = rho/2 (Q / sum Cd_i A_i)^2,
+	 * each hole's Cd the design's times its drill's ratio to #32's. */
 	double area = 0;
 	for (size_t i = 0; i < d->nholes; i++) {
 		double dia = plenum_hole_diameter(&d->holes[i]);
-		area += PI * dia * dia / 4;
+		area += PI * dia * dia / 4 * plenum_jet_discharge_ratio(dia);
 	}
 	if (!(area > 0) || !(a->discharge > 0))
 		return a->ambient_pressure; /* nothing open: no jets to feed */

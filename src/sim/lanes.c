@@ -45,7 +45,9 @@ typedef struct {
 
 /* Every lane's copy of the constants of a step of length step. */
 typedef struct {
-	__m256d h, hh, h2, w2, zero, one, two, three;
+	__m256d h, hh, h2, w2, zero;
+	__m256d pinv, pcells, plast; /* the profile: cells per metre, its cells, the last's index */
+	const double (*prof)[4];
 	__m256d gx0, gy0, ginv, nx1, ny1, near2; /* the grid */
 	__m256i izero, ione;
 	__m128i gnx; /* cells per grid row, in each 32-bit lane */
@@ -148,10 +150,10 @@ vcells(const vconst *c, const plenum_model *m, __m256d X, __m256d Y, const doubl
 	return _mm256_cvtepu32_epi64(C32);
 }
 
-/* Candidate i of each lane's list: the four records (hx, hy, ha,
- * apex_inv; rim0, rim_inv) transposed into six vectors. */
+/* Candidate i of each lane's list: the four records (hx, hy, ha pinv, 0)
+ * transposed. */
 typedef struct {
-	__m256d hx, hy, ha, ainv, rim0, rinv;
+	__m256d hx, hy, ha;
 } vrec;
 
 __attribute__((target("avx2"), always_inline)) static inline void
@@ -165,16 +167,6 @@ vrecords(const double *const list[LANES], uint32_t i, vrec *r)
 	r->hx = t[0];
 	r->hy = t[1];
 	r->ha = t[2];
-	r->ainv = t[3];
-	/* The rim's pair of each: lanes 0 and 2, 1 and 3 in one vector each,
-	 * then their low and high halves. */
-	size_t o = o4 + 4;
-	__m256d p02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(list[0] + o)),
-	                                   _mm_load_pd(list[2] + o), 1);
-	__m256d p13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(list[1] + o)),
-	                                   _mm_load_pd(list[3] + o), 1);
-	r->rim0 = _mm256_unpacklo_pd(p02, p13);
-	r->rinv = _mm256_unpackhi_pd(p02, p13);
 }
 
 /* The same for lists that lanes 0 and 1, and 2 and 3, share (a release
@@ -189,11 +181,35 @@ vrecords_paired(const double *const list[LANES], uint32_t i, vrec *r)
 	r->hx = _mm256_unpacklo_pd(lo, lo);
 	r->hy = _mm256_unpackhi_pd(lo, lo);
 	r->ha = _mm256_unpacklo_pd(hi, hi);
-	r->ainv = _mm256_unpackhi_pd(hi, hi);
-	__m256d p = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(list[0] + o4 + 4)),
-	                                 _mm_load_pd(list[2] + o4 + 4), 1);
-	r->rim0 = _mm256_unpacklo_pd(p, p);
-	r->rinv = _mm256_unpackhi_pd(p, p);
+}
+
+/* The profile at U cells of each lane (plenum_profile_at_'s operations):
+ * the cell's four coefficients, one row per lane, gathered.  A lane at
+ * or past the last cell (outside, masked by the caller) reads the last. */
+__attribute__((target("avx2"), always_inline)) static inline __m256d vprofile(const vconst *c,
+                                                                              __m256d U)
+{
+	__m128i K = _mm256_cvttpd_epi32(_mm256_min_pd(U, c->plast));
+	__m256d T = _mm256_sub_pd(U, _mm256_cvtepi32_pd(K));
+	/* Two 64-bit moves rather than four 32-bit extractions. */
+	uint64_t k01 = (uint64_t)_mm_cvtsi128_si64(K), k23 = (uint64_t)_mm_extract_epi64(K, 1);
+	uint32_t k0 = (uint32_t)k01, k1 = (uint32_t)(k01 >> 32);
+	uint32_t k2 = (uint32_t)k23, k3 = (uint32_t)(k23 >> 32);
+	/* Lanes 0 and 2, 1 and 3 in one vector each, then their low and
+	 * high halves: cheaper than a whole transpose. */
+	__m256d p02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(c->prof[k0])),
+	                                   _mm_load_pd(c->prof[k2]), 1);
+	__m256d p13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(c->prof[k1])),
+	                                   _mm_load_pd(c->prof[k3]), 1);
+	__m256d r02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(c->prof[k0] + 2)),
+	                                   _mm_load_pd(c->prof[k2] + 2), 1);
+	__m256d r13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(c->prof[k1] + 2)),
+	                                   _mm_load_pd(c->prof[k3] + 2), 1);
+	__m256d q[4] = {_mm256_unpacklo_pd(p02, p13), _mm256_unpackhi_pd(p02, p13),
+	                _mm256_unpacklo_pd(r02, r13), _mm256_unpackhi_pd(r02, r13)};
+	__m256d LO = _mm256_add_pd(q[0], _mm256_mul_pd(T, q[1]));
+	__m256d HI = _mm256_add_pd(q[2], _mm256_mul_pd(T, q[3]));
+	return _mm256_add_pd(LO, _mm256_mul_pd(_mm256_mul_pd(T, T), HI));
 }
 
 /* A group's step in progress: the half-step velocity, the end, its
@@ -240,29 +256,22 @@ __attribute__((target("avx2"), always_inline)) static inline void vtrip(vwork *w
 		vrecords(w->list, i, &r);
 	__m256d DX = _mm256_sub_pd(w->X1, r.hx), DY = _mm256_sub_pd(w->Y1, r.hy);
 	__m256d D2 = _mm256_add_pd(_mm256_mul_pd(DX, DX), _mm256_mul_pd(DY, DY));
-	/* No test for a trip with no lane inside: its square root and division
+	/* No test for a trip with no lane inside: its square root and look-up
 	 * cost less than the branch mispredicted. */
 	__m256d RHO = _mm256_sqrt_pd(D2);
-	__m256d U = _mm256_mul_pd(_mm256_sub_pd(RHO, r.rim0), r.rinv);
-	/* Inside the support, u < 1; a lane past its own list reads another
-	 * cell's record: not its. */
-	__m256d IN = _mm256_and_pd(_mm256_cmp_pd(U, c->one, _CMP_LT_OQ),
+	__m256d U = _mm256_mul_pd(RHO, c->pinv);
+	/* Inside the support, u below the profile's cells; a lane past its
+	 * own list reads another cell's record: not its. */
+	__m256d IN = _mm256_and_pd(_mm256_cmp_pd(U, c->pcells, _CMP_LT_OQ),
 	                           _mm256_castsi256_pd(_mm256_cmpgt_epi64(w->CNT, c->izero)));
 	w->CNT = _mm256_sub_epi64(w->CNT, c->ione);
 	/* Whether a jet reaches the lane: the lanes need no more of the
 	 * membership than that. */
 	w->SIG1 = _mm256_or_si256(w->SIG1, _mm256_castpd_si256(IN));
 	__m256d POS = _mm256_and_pd(IN, _mm256_cmp_pd(D2, c->zero, _CMP_GT_OQ));
-	__m256d T = _mm256_mul_pd(RHO, r.ainv);
-	__m256d APEX = _mm256_blendv_pd(c->one, _mm256_mul_pd(T, _mm256_sub_pd(c->two, T)),
-	                                _mm256_cmp_pd(T, c->one, _CMP_LT_OQ));
-	/* u >= 1 lies outside and is masked below. */
-	__m256d FADE = _mm256_sub_pd(
-		c->one, _mm256_mul_pd(_mm256_mul_pd(U, U), _mm256_sub_pd(c->three, _mm256_mul_pd(c->two, U))));
-	__m256d RIM = _mm256_blendv_pd(c->one, FADE, _mm256_cmp_pd(U, c->zero, _CMP_GT_OQ));
 	/* A lane outside adds 0 * DX, a zero of either sign, to a sum that
 	 * began at +0: the sum the scalar step takes over its members alone. */
-	__m256d F = _mm256_and_pd(_mm256_div_pd(_mm256_mul_pd(r.ha, _mm256_mul_pd(APEX, RIM)), RHO), POS);
+	__m256d F = _mm256_and_pd(_mm256_mul_pd(r.ha, vprofile(c, U)), POS);
 	w->SX = _mm256_add_pd(w->SX, _mm256_mul_pd(F, DX));
 	w->SY = _mm256_add_pd(w->SY, _mm256_mul_pd(F, DY));
 }
@@ -326,9 +335,10 @@ __attribute__((target("avx2"))) static void vconst_init(vconst *c, const plenum_
 	c->near2 = _mm256_set1_pd(m->gnear2);
 	c->w2 = _mm256_set1_pd(m->w2);
 	c->zero = _mm256_setzero_pd();
-	c->one = _mm256_set1_pd(1.0);
-	c->two = _mm256_set1_pd(2.0);
-	c->three = _mm256_set1_pd(3.0);
+	c->pinv = _mm256_set1_pd(m->pinv);
+	c->pcells = _mm256_set1_pd(PLENUM_PROFILE_CELLS);
+	c->plast = _mm256_set1_pd(PLENUM_PROFILE_CELLS - 1);
+	c->prof = (const double (*)[4])m->prof;
 	c->gx0 = _mm256_set1_pd(m->gx0);
 	c->gy0 = _mm256_set1_pd(m->gy0);
 	c->ginv = _mm256_set1_pd(m->ginv);

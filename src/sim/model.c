@@ -58,8 +58,9 @@ double plenum_jet_coefficient(const plenum_design *d)
 	if (c->present) {
 		return d->air.jet_factor * plenum_calibration_coefficient(d, c);
 	}
-	double a = d->pendulum.cone_half_angle;
-	return d->air.jet_factor * 2.0 * d->air.discharge * PLENUM_JET_CV * sin(a) * cos(a);
+	/* The CFD study's, as calibrate measures C (docs/cfd.md), for a #32
+	 * hole; the jet's momentum flux, and so its push, goes as Cd. */
+	return d->air.jet_factor * PLENUM_JET_C_CFD * d->air.discharge / PLENUM_JET_CD_CFD;
 }
 
 /* The widths of the fades of a hole's jet (docs/driven.md): its velocity
@@ -74,23 +75,16 @@ static void jet_widths(const plenum_pendulum *p, double dia, double *w_apex, dou
 	*w_rim = 1.2 * b_rim;
 }
 
-double plenum_jet_share(const plenum_design *d, double dia, double rho)
+double plenum_jet_share(const plenum_design *d, double dp, double rho)
 {
-	double wa, wr, rc = d->pendulum.cone_radius;
-	jet_widths(&d->pendulum, dia, &wa, &wr);
-	/* plenum_model_fade_'s operations, on the same constants. */
-	double t = rho * (1.0 / wa);
-	double apex = t < 1.0 ? t * (2.0 - t) : 1.0;
-	double u = (rho - (rc - wr)) * (1.0 / (2.0 * wr));
-	double rim = u > 0.0 ? (u >= 1.0 ? 0.0 : 1.0 - u * u * (3.0 - 2.0 * u)) : 1.0;
-	return apex * rim;
+	(void)d;
+	return plenum_jet_profile(dp, rho / d->pendulum.cone_radius);
 }
 
 double plenum_jet_reach(const plenum_design *d, double dia)
 {
-	double wa, wr;
-	jet_widths(&d->pendulum, dia, &wa, &wr);
-	return d->pendulum.cone_radius + wr;
+	(void)dia;
+	return d->pendulum.cone_radius * (PLENUM_PROFILE_CELLS / PLENUM_PROFILE_PER_RC);
 }
 
 double plenum_design_open_area(const plenum_design *d)
@@ -131,10 +125,11 @@ double plenum_design_quality(const plenum_design *d)
 double plenum_calibration_coefficient(const plenum_design *d, const plenum_calibration *c)
 {
 	/* The tip settles where the spring balances the share of the jet that
-	 * reaches it: k d = C A P phi(d). */
+	 * reaches it: k d = C A P phi(d), A the hole's area times its
+	 * discharge relative to #32's (the push goes as the momentum flux). */
 	double dia = plenum_drill_diameter(c->drill);
-	double area = M_PI * dia * dia / 4.0;
-	double share = plenum_jet_share(d, dia, c->deflection);
+	double area = M_PI * dia * dia / 4.0 * plenum_jet_discharge_ratio(dia);
+	double share = plenum_jet_share(d, c->pressure, c->deflection);
 	return plenum_pendulum_stiffness(&d->pendulum, d->air.gravity) * c->deflection /
 	       (area * c->pressure * share);
 }
@@ -196,7 +191,7 @@ int plenum_design_calibrate(plenum_design *d, const plenum_calibration *c)
 	if (!(c->deflection < reach))
 		return plenum_error(PLENUM_EINPUT, "a deflection of %.2f mm cannot come from the jet: "
 		                    "a %.2f mm hole's jet reaches the cone only within %.1f mm of it "
-		                    "(the cone radius and its rim's fade), so the tip settles closer "
+		                    "(1.3 cone radii, the computed push's last offset), so the tip settles closer "
 		                    "than that or swings off the hole; check that the open hole sits "
 		                    "under the rest point",
 		                    c->deflection * 1e3, dia * 1e3, reach * 1e3);
@@ -204,10 +199,10 @@ int plenum_design_calibrate(plenum_design *d, const plenum_calibration *c)
 	if (!(cj >= PLENUM_CALIBRATION_C_MIN && cj <= PLENUM_CALIBRATION_C_MAX))
 		return plenum_error(PLENUM_EINPUT, "a deflection of %.2f mm at %.1f Pa over a %.2f mm "
 		                    "hole needs a jet coefficient of %.3g, outside the %g-%g any jet "
-		                    "could give (the momentum-flux estimate is 0.5-1); check the "
+		                    "could give (the CFD study computes %.3f); check the "
 		                    "units of the pressure and the deflection, and the pendulum's mass",
 		                    c->deflection * 1e3, c->pressure, dia * 1e3, cj,
-		                    PLENUM_CALIBRATION_C_MIN, PLENUM_CALIBRATION_C_MAX);
+		                    PLENUM_CALIBRATION_C_MIN, PLENUM_CALIBRATION_C_MAX, PLENUM_JET_C_CFD);
 	/* A new deflection keeps an open-valve pressure read before. */
 	plenum_calibration m = *c;
 	m.present = 1;
@@ -568,7 +563,7 @@ int plenum_model_new(plenum_model **out, const plenum_design *d, const plenum_mo
 	m->wells = 0.0;
 	for (size_t j = 0; j < m->n; j++) {
 		double area = M_PI * keys[j].d * keys[j].d / 4.0;
-		double f = cj * area * dp;
+		double f = cj * area * dp * (o.kind == PLENUM_MODEL_PAPER ? 1.0 : plenum_jet_discharge_ratio(keys[j].d));
 		m->hx[j] = keys[j].x;
 		m->hy[j] = keys[j].y;
 		m->hd[j] = keys[j].d;
@@ -595,10 +590,16 @@ int plenum_model_new(plenum_model **out, const plenum_design *d, const plenum_mo
 		m->rim_inv = malloc(n * sizeof *m->rim_inv);
 		m->hsup2 = malloc(n * sizeof *m->hsup2);
 		m->entrain = malloc(n * sizeof *m->entrain);
-		if (!m->apex_inv || !m->rim0 || !m->rim_inv || !m->hsup2 || !m->entrain) {
+		m->prof = aligned_alloc(32, sizeof(double[PLENUM_PROFILE_CELLS][4]));
+		m->ptail = malloc((PLENUM_PROFILE_CELLS + 1) * sizeof *m->ptail);
+		if (!m->apex_inv || !m->rim0 || !m->rim_inv || !m->hsup2 || !m->entrain || !m->prof ||
+		    !m->ptail) {
 			rc = plenum_error(PLENUM_ENOMEM, "out of memory");
 			goto done;
 		}
+		plenum_profile_build_(dp, PLENUM_JET_C_CFD, m->prof, m->ptail);
+		m->pinv = PLENUM_PROFILE_PER_RC / m->rc;
+		double reach = m->rc * (PLENUM_PROFILE_CELLS / PLENUM_PROFILE_PER_RC);
 		double widest = 0.0;
 		for (size_t j = 0; j <= m->n; j++) {
 			double w_apex, w_rim;
@@ -619,7 +620,7 @@ int plenum_model_new(plenum_model **out, const plenum_design *d, const plenum_mo
 			m->apex_inv[j] = 1.0 / w_apex;
 			m->rim0[j] = m->rc - w_rim;
 			m->rim_inv[j] = 1.0 / (2.0 * w_rim);
-			m->hsup2[j] = (m->rc + w_rim) * (m->rc + w_rim) * (1.0 + 1e-9);
+			m->hsup2[j] = reach * reach * (1.0 + 1e-9);
 			/* A round jet's mass flux grows by entrainment as 0.32 z / d_e
 			 * times the hole's (Ricou and Spalding 1961), d_e the jet's
 			 * own diameter at the vena contracta, d sqrt(Cd / Cv); nearer
@@ -629,7 +630,7 @@ int plenum_model_new(plenum_model **out, const plenum_design *d, const plenum_mo
 			if (j < m->n)
 				widest = fmax(widest, w_rim);
 		}
-		m->sup2 = (m->rc + widest) * (m->rc + widest);
+		m->sup2 = fmax(reach, m->rc + widest) * fmax(reach, m->rc + widest);
 		m->half_angle = a;
 		m->inv_len = 1.0 / p->length;
 		m->inv_sin2a = 1.0 / sin(2.0 * a);
@@ -648,12 +649,8 @@ int plenum_model_new(plenum_model **out, const plenum_design *d, const plenum_mo
 	for (size_t j = 0; j <= m->n; j++) {
 		m->rec[j][0] = m->hx[j];
 		m->rec[j][1] = m->hy[j];
-		m->rec[j][2] = m->ha[j];
-		int fades = m->apex_inv != NULL;
-		m->rec[j][3] = fades ? m->apex_inv[j] : 0.0;
-		m->rec[j][4] = fades ? m->rim0[j] : 0.0;
-		m->rec[j][5] = fades ? m->rim_inv[j] : 0.0;
-		m->rec[j][6] = m->rec[j][7] = 0.0;
+		m->rec[j][2] = m->kind == PLENUM_MODEL_PHYSICAL ? m->ha[j] * m->pinv : m->ha[j];
+		m->rec[j][3] = 0.0;
 	}
 	rc = build_grid(m);
 done:
@@ -687,6 +684,8 @@ void plenum_model_free(plenum_model *m)
 	free(m->rim_inv);
 	free(m->hsup2);
 	free(m->entrain);
+	free(m->prof);
+	free(m->ptail);
 	free(m);
 }
 
@@ -755,8 +754,9 @@ double plenum_model_pendulum_energy(const plenum_model *m, double x, double y, d
  * energy is this potential's, and it changes as the jets work. */
 static double driven_profile(const plenum_model *m, size_t j, double rho)
 {
-	double apex, rim = plenum_model_driven_shares_(m, j, rho, &apex);
-	return apex * rim;
+	(void)j;
+	double u = rho * m->pinv;
+	return u * plenum_profile_at_((const double (*)[4])m->prof, u);
 }
 
 static double driven_hill(const plenum_model *m, size_t j, double rho)
@@ -771,25 +771,17 @@ static double driven_hill(const plenum_model *m, size_t j, double rho)
 	return sum * h / 3.0;
 }
 
-/* The physical model's hill of hole j per newton of its push: the fade of
- * plenum_model_fade_ integrated from rho out to the support's edge, in
- * closed form.  Over the apex's fade (width wa) t (2 - t) integrates to
- * wa (t^2 - t^3 / 3); over the rim's (from rim0, width 2 w) the smoothstep
- * integrates to 2 w (u - u^3 + u^4 / 2), which is w over the whole fade. */
-static double push_hill(const plenum_model *m, size_t j, double rho)
+/* The physical model's hill per newton of push: the profile integrated
+ * from rho out to its last offset, in closed form: the cells beyond
+ * rho's whole, and the rest of rho's own. */
+static double push_hill(const plenum_model *m, double rho)
 {
-	double wa = 1.0 / m->apex_inv[j], w2 = 1.0 / m->rim_inv[j], r0 = m->rim0[j];
-	if (rho >= r0) {
-		double u = (rho - r0) * m->rim_inv[j];
-		if (!(u < 1.0))
-			return 0.0;
-		return w2 * (0.5 - (u - u * u * u + 0.5 * u * u * u * u));
-	}
-	double rest = 0.5 * w2 + (r0 - fmax(rho, wa));
-	if (rho >= wa)
-		return rest;
-	double t = rho * m->apex_inv[j];
-	return rest + wa * (2.0 / 3.0 - (t * t - t * t * t / 3.0));
+	double u = rho * m->pinv;
+	if (!(u < PLENUM_PROFILE_CELLS))
+		return 0.0;
+	int k = (int)u;
+	double t = u - (double)k;
+	return (m->ptail[k] - plenum_profile_integral_(m->prof[k], k, t)) / m->pinv;
 }
 
 double plenum_model_potential(const plenum_model *m, double x, double y)
@@ -805,7 +797,7 @@ double plenum_model_potential(const plenum_model *m, double x, double y)
 			v += m->ha[j] * m->mass * driven_hill(m, j, sqrt(d2));
 		} else if (m->kind == PLENUM_MODEL_PHYSICAL) {
 			if (d2 < m->hsup2[j])
-				v += m->ha[j] * m->mass * push_hill(m, j, sqrt(d2));
+				v += m->ha[j] * m->mass * push_hill(m, sqrt(d2));
 		} else if (d2 < m->rc2) {
 			/* The paper's V_i = -F_i (r_cone - rho): a cone-shaped well. */
 			double fs = m->ha[j] * m->mass;
@@ -834,6 +826,6 @@ int plenum_model_hole_acts(const plenum_model *m, size_t i, double x, double y)
 	double d2 = dx * dx + dy * dy;
 	if (m->kind != PLENUM_MODEL_PHYSICAL)
 		return d2 < m->rc2;
-	/* plenum_model_push_'s test: within the rim's fade, u < 1. */
-	return d2 < m->hsup2[i] && (sqrt(d2) - m->rim0[i]) * m->rim_inv[i] < 1.0;
+	/* plenum_model_push_'s test: within the profile's cells. */
+	return d2 < m->hsup2[i] && sqrt(d2) * m->pinv < PLENUM_PROFILE_CELLS;
 }

@@ -10,8 +10,46 @@
 #include <stdint.h>
 #include "plenum/model.h"
 
-/* Doubles in a hole's record (rec, crec). */
-#define PLENUM_REC 8
+/* Doubles in a hole's record (rec, crec): hx, hy, ha (the physical
+ * model's: ha times pinv, the push per metre of offset over psi) and 0. */
+#define PLENUM_REC 4
+
+/* The computed profile of the jet's push (profile.c): its offsets, and
+ * the cells of 1 / PLENUM_PROFILE_PER_RC r_cone that carry its cubic out
+ * to its last offset, 1.30 r_cone. */
+#define PLENUM_PROFILE_KNOTS 13
+#define PLENUM_PROFILE_PER_RC 100.0
+#define PLENUM_PROFILE_CELLS 130
+
+/* The profile's cells at plenum pressure dp over norm: cell[c][0..3] the
+ * cubic in the cell's own t in [0, 1) of psi = phi / u, phi the profile and
+ * u = c + t the offset in cells; tail[c] the integral of phi over the cells
+ * from c on, in cell widths (tail[PLENUM_PROFILE_CELLS] = 0). */
+void plenum_profile_build_(double dp, double norm, double (*cell)[4], double *tail);
+
+/* psi at u cells from the axis, 0 outside the profile's cells; the push
+ * along (dx, dy) is its strength times psi times the cells per metre.  The
+ * lanes of lanes.c repeat these operations. */
+static inline double plenum_profile_at_(const double (*cell)[4], double u)
+{
+	if (!(u < PLENUM_PROFILE_CELLS))
+		return 0.0;
+	int k = (int)u;
+	double t = u - (double)k;
+	const double *c = cell[k];
+	/* Estrin's order: two short chains rather than Horner's one long. */
+	return (c[0] + t * c[1]) + (t * t) * (c[2] + t * c[3]);
+}
+
+/* The integral over t from 0 to t1 of phi = (c + t) psi(t) in the cell e
+ * (psi's cubic) at index c. */
+static inline double plenum_profile_integral_(const double *e, int c, double t1)
+{
+	double k = c;
+	double a0 = k * e[0], a1 = k * e[1] + e[0], a2 = k * e[2] + e[1], a3 = k * e[3] + e[2];
+	double a4 = e[3];
+	return t1 * (a0 + t1 * (a1 / 2.0 + t1 * (a2 / 3.0 + t1 * (a3 / 4.0 + t1 * a4 / 5.0))));
+}
 
 /* A cell's list holds every hole whose cone comes within this many cells of
  * the cell, so that it serves any point that near. */
@@ -25,13 +63,19 @@ struct plenum_model {
 	double rc, rc2;  /* m, m^2: cone radius and its square */
 	/* The finite jets of the physical and driven models (docs/driven.md):
 	 * the widest one's support (rc plus its rim's half-width) squared;
-	 * per hole, the inverse width of the fade at the apex, where the rim's
-	 * fade starts, its inverse width and (a hair beyond) the support
-	 * squared.  For the
+	 * per hole, the inverse width of the jet's fade at the apex, where the
+	 * rim's fade starts and its inverse width (the driven model's drag), and
+	 * (a hair beyond) the push's support squared.  For the
 	 * driven model's lean, the cone's half-angle, 1 / L and 1 / sin(2 a).
 	 * For the paper model sup2 is rc2 and the arrays are NULL. */
 	double sup2, half_angle, inv_len, inv_sin2a;
 	double *apex_inv, *rim0, *rim_inv, *hsup2;
+	/* The physical and driven models' push across the offset: the
+	 * computed profile's cells at this model's pressure (32-byte aligned),
+	 * their tails' integrals, and cells per metre. */
+	double (*prof)[4];
+	double *ptail;
+	double pinv;
 	/* The driven model's jets' drag on the moving cone (docs/driven.md):
 	 * cot(a) over the jet's speed at the hole (s/m, 0 with the air off),
 	 * cot(a) and the apex's gap for the height where a jet meets the cone,
@@ -51,8 +95,7 @@ struct plenum_model {
 	int *id;
 	uint64_t *key;   /* a random 64-bit key per hole; membership signatures sum them */
 	/* The same holes as records, for loading one per SIMD lane: hx, hy, ha
-	 * and (physical model) apex_inv, then rim0 and rim_inv; 32-byte
-	 * aligned, n + 1 of them. */
+	 * and 0; 32-byte aligned, n + 1 of them. */
 	double (*rec)[PLENUM_REC];
 	/* A uniform grid over the cones' bounding box; cell c lists (ascending)
 	 * the holes whose cone disc reaches into it.  Points off the grid lie in
@@ -129,7 +172,9 @@ static inline int plenum_model_jet_driven_(const plenum_model *m, size_t j, doub
 		g[2] += 0.5 * gj;
 		return 1;
 	}
-	double s = q * rim;
+	/* The push: the computed profile (profile.c), as the physical model's. */
+	double u = rho * m->pinv;
+	double s = u * plenum_profile_at_((const double (*)[4])m->prof, u);
 	/* The cone leans with the rod: the side facing the hole, toward -d,
 	 * meets the vertical jet at a - (that direction . r) / L. */
 	double lean = -(dx * x + dy * y) / rho * m->inv_len;
@@ -139,25 +184,13 @@ static inline int plenum_model_jet_driven_(const plenum_model *m, size_t j, doub
 	return d2 < m->rc2;
 }
 
-/* The finite jet's share at distance rho from hole j, in [0, 1]
- * (docs/driven.md): near the apex, where the jet meets both sides of the
- * cone, the net push grows from 0 as t (2 - t); across the rim it fades as
- * the smoothstep 1 - u^2 (3 - 2 u).  Both have a continuous slope, so the
- * push is continuous with a continuous derivative everywhere.  The lanes
- * of lanes.c repeat these operations in this order. */
-static inline double plenum_model_fade_(const plenum_model *m, size_t j, double rho)
-{
-	double t = rho * m->apex_inv[j];
-	double apex = t < 1.0 ? t * (2.0 - t) : 1.0;
-	double u = (rho - m->rim0[j]) * m->rim_inv[j];
-	double rim = u > 0.0 ? (u >= 1.0 ? 0.0 : 1.0 - u * u * (3.0 - 2.0 * u)) : 1.0;
-	return apex * rim;
-}
-
 /* Hole j's part of the physical model's acceleration at (x, y): when the
- * tip lies within its jet's support, its push is added to (*sx, *sy) and
- * its key to *s.  Inlined into both loops below, so that they add in the
- * same order (bit-identical). */
+ * tip lies within its jet's support, its push, ha times the computed
+ * profile (profile.c) along the line from the hole, ha pinv psi(u) (dx, dy)
+ * with ha pinv its record's third entry, is added to (*sx, *sy)
+ * and its key to *s.  Inlined into both loops below, so that they add in
+ * the same order (bit-identical); the lanes of lanes.c repeat these
+ * operations in this order. */
 static inline void plenum_model_push_(const plenum_model *m, size_t j, double x, double y,
                                       double *sx, double *sy, uint64_t *s)
 {
@@ -165,15 +198,16 @@ static inline void plenum_model_push_(const plenum_model *m, size_t j, double x,
 	double dy = y - m->hy[j];
 	double d2 = dx * dx + dy * dy;
 	/* hsup2 a hair beyond the support: the test that decides is the
-	 * rim's u < 1, as the lanes make it. */
+	 * profile's u < PLENUM_PROFILE_CELLS, as the lanes make it. */
 	if (!(d2 < m->hsup2[j]))
 		return;
 	double rho = sqrt(d2);
-	if (!((rho - m->rim0[j]) * m->rim_inv[j] < 1.0))
+	double u = rho * m->pinv;
+	if (!(u < PLENUM_PROFILE_CELLS))
 		return;
 	*s += m->key[j];
 	if (d2 > 0.0) {
-		double f = m->ha[j] * plenum_model_fade_(m, j, rho) / rho;
+		double f = m->rec[j][2] * plenum_profile_at_((const double (*)[4])m->prof, u);
 		*sx += f * dx;
 		*sy += f * dy;
 	}

@@ -19,30 +19,30 @@ done
 end
 
 begin records
-run calibrate "$DEF" --drill '#32' --pressure 13mmH2O --deflection 6mm --halving 40 -o cal.xml
+run calibrate "$DEF" --drill '#32' --pressure 13mmH2O --deflection 4.5mm --halving 40 -o cal.xml
 expect_status 0
-expect_err "jet coefficient 0.912"
+expect_err "jet coefficient 0.683"
 expect_err "quality factor 181.3"
-grep -q '<calibration drill="#32" pressure="13mmH2O" deflection="6mm" halving="40"/>' cal.xml ||
+grep -q '<calibration drill="#32" pressure="13mmH2O" deflection="4.5mm" halving="40"/>' cal.xml ||
 	fail "no calibration element: $(grep calibration cal.xml)"
 run check cal.xml
 expect_status 0
-expect_out "calibrated yes: #32 hole at 127.5 Pa (13.0 mmH2O) deflects the tip 6.00 mm: jet coefficient 0.912; amplitude halves in 40 swings: Q 181.3"
+expect_out "calibrated yes: #32 hole at 127.5 Pa (13.0 mmH2O) deflects the tip 4.50 mm: jet coefficient 0.683; amplitude halves in 40 swings: Q 181.3"
 run evaluate --json --releases 8 cal.xml
 expect_status 0
 grep -q '"calibrated":true' "$T/out" || fail "evaluate: not calibrated"
-grep -q '"jet_coefficient":0.912' "$T/out" || fail "evaluate: $(head -c 300 "$T/out")"
+grep -q '"jet_coefficient":0.682' "$T/out" || fail "evaluate: $(head -c 300 "$T/out")"
 run check "$DEF"
-expect_out "calibrated no: jet coefficient 0.509 derived"
+expect_out "calibrated no: jet coefficient 0.536 derived"
 end
 
-# A jet coefficient beyond the momentum-flux estimate's 0.3-1.2 is taken,
-# with a warning: 9.9 mm at 13 mmH2O gives C 1.505.
+# A jet coefficient beyond the prior's span about the CFD study's C,
+# 0.30-0.77, is taken, with a warning: 9.9 mm at 13 mmH2O gives C 1.503.
 begin warns
 run calibrate "$DEF" --drill '#32' --pressure 13mmH2O --deflection 9.9mm -o warm.xml
 expect_status 0
-expect_err "jet coefficient 1.505"
-expect_err "warning: a jet coefficient of 1.505 lies outside the 0.3-1.2"
+expect_err "jet coefficient 1.503"
+expect_err "warning: a jet coefficient of 1.503 lies outside the 0.30-0.77 that the CFD study allows"
 grep -q 'deflection="9.9mm"' warm.xml || fail "not recorded: $(grep calibration warm.xml)"
 end
 
@@ -75,7 +75,7 @@ grep -q 'open-pressure="26mmH2O" open-pressure-high="32mmH2O"' range.xml || fail
 # A reading the prior cannot give is taken, and said so.
 run calibrate "$DEF" --open-pressure 60mmH2O -o high.xml
 expect_status 0
-expect_err "warning: the reading contradicts the design's prior, which allows 3.26-7.65 cfm"
+expect_err "warning: the reading contradicts the design's prior, which allows 3.31-7.06 cfm"
 run calibrate "$DEF" --open-pressure 30mmH2O-20mmH2O -o bad.xml
 expect_status 2
 expect_no_file bad.xml
@@ -96,7 +96,7 @@ grep -q '"max_pressure_pa":1500' "$T/out" || fail "not at 1500 Pa: $(head -c 600
 end
 
 # One #32 hole under the rest point, at the manometer's pressure: released
-# 0.1 mm from rest with the calibrated damping, the tip settles 6 mm away.
+# 0.1 mm from rest with the calibrated damping, the tip settles 4.5 mm away.
 begin settles-at-deflection
 cat > one.xml <<'XML'
 <?xml version="1.0" encoding="UTF-8"?>
@@ -104,44 +104,45 @@ cat > one.xml <<'XML'
   <holes><hole id="1" x="0mm" y="0mm" drill="#32"/></holes>
 </design>
 XML
-run calibrate one.xml --drill '#32' --pressure 0.5118inH2O --deflection 6mm --halving 8 -o one-cal.xml
+run calibrate one.xml --drill '#32' --pressure 0.5118inH2O --deflection 4.5mm --halving 8 -o one-cal.xml
 expect_status 0
 run simulate one-cal.xml --pressure 0.5118inH2O --start 0.1mm,0mm --duration 300s --sample 1s -o run.tsv
 expect_status 0
 r=$(tail -n 1 run.tsv | cut -f 4)
-near "$r" 0.006 0.0003 || fail "settled at r = $r m, measured 0.006 m"
+near "$r" 0.0045 0.0003 || fail "settled at r = $r m, measured 0.0045 m"
 end
 
 begin refused
-# The #32 jet reaches the cone within 25.0 mm of the hole (its rim's fade).
+# The #32 jet reaches the cone within 24.7 mm of the hole (1.3 r_cone, the
+# computed push's last offset).
 run calibrate "$DEF" --drill '#32' --pressure 13mmH2O --deflection 26mm -o bad.xml
 expect_status 1
 expect_err "cannot come from the jet"
-expect_err "within 25.0 mm of it"
+expect_err "within 24.7 mm of it"
 expect_no_file bad.xml
 run calibrate "$DEF" --drill '#32' --pressure 13Pa --deflection 18mm -o bad.xml
 expect_status 1
 expect_err "outside the 0.05-5 any jet could give"
 expect_no_file bad.xml
 # A unit slip is refused with the unit that was probably meant.
-run calibrate "$DEF" --drill '#32' --pressure 13kPa --deflection 6mm -o bad.xml
+run calibrate "$DEF" --drill '#32' --pressure 13kPa --deflection 4.5mm -o bad.xml
 expect_status 1
-expect_err "13kPa would push the tip 0.342 m with the derived jet coefficient 0.509"
+expect_err "13kPa would push the tip 0.36 m with the derived jet coefficient 0.536"
 expect_err "did you mean 13mmH2O?"
 expect_no_file bad.xml
 run calibrate "$DEF" --drill '#32' --pressure 13mmH2O --deflection 6in -o bad.xml
 expect_status 1
 expect_err "did you mean 6mm?"
 expect_no_file bad.xml
-run calibrate "$DEF" --drill '#32' --pressure 13 --deflection 6mm -o bad.xml
+run calibrate "$DEF" --drill '#32' --pressure 13 --deflection 4.5mm -o bad.xml
 expect_status 2
 expect_err "mmH2O"
-run calibrate "$DEF" --drill '#99' --pressure 13mmH2O --deflection 6mm -o bad.xml
+run calibrate "$DEF" --drill '#99' --pressure 13mmH2O --deflection 4.5mm -o bad.xml
 expect_status 2
-run calibrate "$DEF" --pressure 13mmH2O --deflection 6mm -o bad.xml
+run calibrate "$DEF" --pressure 13mmH2O --deflection 4.5mm -o bad.xml
 expect_status 2
 expect_err "--drill, --pressure and --deflection are all needed"
-run calibrate "$DEF" --drill '#32' --pressure 13mmH2O --deflection 6mm -o bad.tsv
+run calibrate "$DEF" --drill '#32' --pressure 13mmH2O --deflection 4.5mm -o bad.tsv
 expect_status 2
 expect_no_file bad.tsv
 expect_no_file bad.xml

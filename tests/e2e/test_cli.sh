@@ -358,7 +358,7 @@ success() {
 	export) echo "export $SMALL -o $Q/e.drl" ;;
 	report) echo "report $SMALL -o $Q/r.pdf --releases 2 --duration 10s --long 100s" ;;
 	track) echo "track $T/f.pgm $T/f.pgm -o $Q/t.csv" ;;
-	calibrate) echo "calibrate $DEF --drill #32 --pressure 13mmH2O --deflection 6mm --halving 40 -o $Q/cal.xml" ;;
+	calibrate) echo "calibrate $DEF --drill #32 --pressure 13mmH2O --deflection 4.5mm --halving 40 -o $Q/cal.xml" ;;
 	study) echo "study $T/spec.xml -o $Q/study" ;;
 	esac
 }
@@ -434,7 +434,7 @@ run $(success gcode) --json
 for p in $(jq -r '.programs[]' < "$T/out"); do [ -s "$p" ] || fail "$p not written"; done
 # shellcheck disable=SC2046
 run $(success calibrate) --json
-near "$(jq -r .jet_coefficient < "$T/out")" 0.912 0.0005 || fail "jet coefficient: $(cat "$T/out")"
+near "$(jq -r .jet_coefficient < "$T/out")" 0.683 0.0005 || fail "jet coefficient: $(cat "$T/out")"
 run export "$SMALL" -o - --format csv --json
 expect_status 2
 expect_err "--json and -o - cannot both use standard output"

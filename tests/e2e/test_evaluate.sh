@@ -25,7 +25,7 @@ expect_out "valid              yes"
 expect_out "holes              20"
 expect_out "supply             regulated at 1500.0 Pa above ambient"
 expect_out "recommended        1500.0 Pa above ambient (153.0 mmH2O)"
-expect_out "calibrated         no: jet coefficient 0.509 derived"
+expect_out "calibrated         no: jet coefficient 0.536 derived"
 expect_out "robust J           0."
 expect_out "over 64 draws of the prior (10th-90th percentile 0."
 expect_out "supply ample       in "
@@ -81,9 +81,10 @@ end
 begin flow-pressure
 run evaluate --releases 8 "$ROOT/designs/default.xml"
 expect_status 0
-# 3 cfm through the 20 holes at Cd 0.6 holds 130.4 Pa (the orifice equation)
-expect_out "supply             84.95 l/min (3.00 cfm) behind a valve: at most 130.4 Pa above ambient"
-expect_out "valve curve        92 Pa: "
+# 3 cfm through the 20 holes at the CFD study's Cd (0.7196 for #32, each
+# drill's relative to it) holds 90.1 Pa (the orifice equation)
+expect_out "supply             84.95 l/min (3.00 cfm) behind a valve: at most 90.1 Pa above ambient"
+expect_out "valve curve        64 Pa: "
 expect_out "recommended        "
 end
 
@@ -96,7 +97,7 @@ r = json.loads(open(sys.argv[1]).readline())
 curve = r["valve_curve"]
 ps = [p for p, j in curve]
 assert len(curve) >= 2 and ps == sorted(ps), curve
-assert abs(ps[-1] - r["max_pressure_pa"]) < 1e-9 and abs(r["max_pressure_pa"] - 130.37) < 0.01
+assert abs(ps[-1] - r["max_pressure_pa"]) < 1e-9 and abs(r["max_pressure_pa"] - 90.07) < 0.01
 assert r["recommended_pressure_pa"] in ps
 assert abs(r["recommended_mm_h2o"] * 9.80665 - r["recommended_pressure_pa"]) < 1e-9
 # The nominal J is the mean over the recommended setting's band, a factor

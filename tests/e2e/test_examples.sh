@@ -24,7 +24,7 @@ end
 begin examples/runner-fails-a-wrong-page
 runner "$PLENUM" "$X/bad.md"
 expect_status 1
-expect_out "bad.md:3: figure: the page says 2370.3, the command gives 2270.3 (tolerance 0.05"
+expect_out "bad.md:3: figure: the page says 1672.3, the command gives 1572.3 (tolerance 0.05"
 expect_out "bad.md:7: expected: designs/small.xml: valid: 6 holes"
 expect_out "    got: designs/small.xml: valid: 5 holes"
 expect_out "bad.md:13: exit status 1, expected 0: plenum check no-such.xml"
@@ -39,14 +39,14 @@ cat > "$T/plenum" <<EOS
 #!/bin/sh
 "$PLENUM" "\$@" > "$T/wrapped" 2>&1
 rc=\$?
-sed 's/2270\.3 Pa/2270.4 Pa/; s/ 84\.95 l/ 84.96 l/' "$T/wrapped"
+sed 's/1572\.3 Pa/1572.4 Pa/; s/ 84\.95 l/ 84.96 l/' "$T/wrapped"
 exit \$rc
 EOS
 chmod +x "$T/plenum"
 runner "$T/plenum" "$X/good.md"
 expect_status 1
 expect_out "good.md:11: expected: five.xml: the valve open gives * Pa above ambient (*) with the air flow 84.95 l/min through these holes (glob)"
-expect_out "good.md:18: figure: the page says 2270.3, the command gives 2270.4"
+expect_out "good.md:18: figure: the page says 1572.3, the command gives 1572.4"
 end
 
 # The pages themselves, on the plain build; the sanitizer build runs only

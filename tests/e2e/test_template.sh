@@ -474,12 +474,12 @@ end
 begin "template/valve-setting"
 run template "$ROOT/designs/default.xml" -o "$T/valve.pdf"
 expect_status 0
-pdftotext "$T/valve.pdf" - | grep -q "Valve: 130 Pa (13.3 mmH2O) above ambient, recommended; open 130 Pa" ||
+pdftotext "$T/valve.pdf" - | grep -q "Valve: 90 Pa (9.2 mmH2O) above ambient, recommended; open 90 Pa" ||
 	fail "no recommended setting: $(pdftotext "$T/valve.pdf" - | grep -i valve)"
 pdftotext "$T/valve.pdf" - | grep -q "Clamp the sheet on a scrap backing board" || fail "no backing-board note"
 run template "$ROOT/designs/small.xml" --pressure 9mmH2O -o "$T/valve2.pdf"
 expect_status 0
-pdftotext "$T/valve2.pdf" - | grep -q "Valve: 88 Pa (9.0 mmH2O) above ambient, as given; open 2270 Pa" ||
+pdftotext "$T/valve2.pdf" - | grep -q "Valve: 88 Pa (9.0 mmH2O) above ambient, as given; open 1572 Pa" ||
 	fail "not the given setting: $(pdftotext "$T/valve2.pdf" - | grep -i valve)"
 run template "$ROOT/designs/default-regulated.xml" -o "$T/valve3.pdf"
 pdftotext "$T/valve3.pdf" - | grep -q "Valve: regulated at 1500 Pa (153.0 mmH2O) above ambient" ||

@@ -69,7 +69,7 @@ static void test_defaults(void)
 	CHECK(d.pendulum.rod_mass == 0.006);
 	CHECK(d.air.supply == PLENUM_SUPPLY_FLOW);
 	CHECK_NEAR(d.air.flow, 3 * 0.028316846592 / 60, 1e-18);
-	CHECK(d.air.discharge == 0.6);
+	CHECK(d.air.discharge == PLENUM_JET_CD_CFD); /* the CFD study's #32 hole's */
 	CHECK(d.air.plenum_pressure == 102500);
 	CHECK(d.air.ambient_pressure == 101000);
 	CHECK(d.air.density == 1.225);
@@ -826,18 +826,20 @@ static void test_flow_supply_pressure(void)
 	for (int i = 0; i < 20; i++)
 		plenum_design_add_hole(&d, i + 1, 0, 0, 32);
 	CHECK_NEAR(plenum_design_plenum_pressure(&d) - 101000, 183.41, 0.01);
-	/* 10 of #40 and 10 of #25, 50 l/min, Cd 0.62, 1.2 kg/m^3:
-	 *   A_total = 10 pi/4 (2.4892 mm)^2 + 10 pi/4 (3.7973 mm)^2
-	 *           = 4.86644e-5 + 1.132502e-4 = 1.619146e-4 m^2,
-	 *   v = 8.3333e-4 / (0.62 * 1.619146e-4) = 8.30120 m/s,
-	 *   dP = 0.6 * 68.9100 = 41.346 Pa. */
+	/* 10 of #40 and 10 of #25, 50 l/min, Cd 0.62 (for #32: #40's is
+	 * 0.7030 / 0.7196 of it and #25's 0.7295 / 0.7196, the CFD study's),
+	 * 1.2 kg/m^3:
+	 *   Cd A_total = 0.62 (10 pi/4 (2.4892 mm)^2 0.976932 + 10 pi/4 (3.7973 mm)^2 1.013758)
+	 *              = 0.62 (4.754183e-5 + 1.148083e-4) = 0.62 * 1.623501e-4 m^2,
+	 *   v = 8.3333e-4 / (0.62 * 1.623501e-4) = 8.27892 m/s,
+	 *   dP = 0.6 * 68.5405 = 41.124 Pa. */
 	plenum_design_clear_holes(&d);
 	for (int i = 0; i < 20; i++)
 		plenum_design_add_hole(&d, i + 1, 0, 0, i < 10 ? 40 : 25);
 	d.air.flow = 50.0 / 60000;
 	d.air.discharge = 0.62;
 	d.air.density = 1.2;
-	CHECK_NEAR(plenum_design_plenum_pressure(&d) - 101000, 41.346, 0.005);
+	CHECK_NEAR(plenum_design_plenum_pressure(&d) - 101000, 41.124, 0.005);
 	/* twice the flow, four times the pressure difference */
 	double dp1 = plenum_design_plenum_pressure(&d) - d.air.ambient_pressure;
 	d.air.flow *= 2;

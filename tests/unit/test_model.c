@@ -32,6 +32,84 @@ static const plenum_model_hole *find(const plenum_model *m, int id, plenum_model
 	return NULL;
 }
 
+/* The CFD study's profile, read here from data/jet-force.tsv (the #32,
+ * 5 mm rows used_for fit at 130 and 1500 Pa, their values interpolated in
+ * log dP to pressure p and held outside) and interpolated by the test's
+ * own monotone cubic: Fritsch-Butland slopes, the three-point end at the
+ * axis, flat at the last offset, the axis's and the last offset's values
+ * 0 (src/sim/profile.c says why).  Returns F / (A dP) at s = rho / r_cone;
+ * *ok is 0 when the table is not as expected.  Check rows (used_for
+ * check) are returned in cs and cv, their count in *nc. */
+enum { NK = 13 };
+static double ref_s[NK], ref_g[NK];
+static int ref_load(double p, double *cs, double *cv, int *nc)
+{
+	double g2[2][NK], w = log(p / 130) / log(1500 / 130.0);
+	int n2[2] = {0, 0};
+	w = w < 0 ? 0 : w > 1 ? 1 : w;
+	FILE *f = fopen("data/jet-force.tsv", "r");
+	if (!f)
+		return 0;
+	char line[512];
+	int n, c = 0;
+	while (fgets(line, sizeof line, f)) {
+		int drill;
+		double pr, gap, rm, s, fx;
+		char use[16];
+		if (line[0] == '#' || sscanf(line, "%d\t%lf\t%lf\t%lf\t%lf\t%lf\t%*f\t%*f\t%*f\t%*d\t%*f\t%15s",
+		                             &drill, &pr, &gap, &rm, &s, &fx, use) != 7)
+			continue;
+		if (drill != 32 || (pr != 130 && pr != 1500) || fabs(gap - 0.005) > 1e-9)
+			continue;
+		int q = pr == 1500;
+		if (!strcmp(use, "fit") && n2[q] < NK) {
+			ref_s[n2[q]] = s;
+			g2[q][n2[q]++] = fx;
+		} else if (!strcmp(use, "check") && pr == p && cs && c < 8 && fabs(s - 0.39) > 1e-9) {
+			cs[c] = s;
+			cv[c++] = fx;
+		}
+	}
+	fclose(f);
+	if (nc)
+		*nc = c;
+	if (n2[0] != NK || n2[1] != NK)
+		return 0;
+	for (n = 0; n < NK; n++)
+		ref_g[n] = (1 - w) * g2[0][n] + w * g2[1][n];
+	ref_g[0] = 0.0;
+	ref_g[NK - 1] = 0.0;
+	return 1;
+}
+
+static double ref_profile(double s)
+{
+	double h[NK - 1], del[NK - 1], d[NK];
+	for (int k = 0; k < NK - 1; k++) {
+		h[k] = ref_s[k + 1] - ref_s[k];
+		del[k] = (ref_g[k + 1] - ref_g[k]) / h[k];
+	}
+	for (int k = 1; k < NK - 1; k++)
+		d[k] = del[k - 1] * del[k] <= 0 ? 0.0
+		                                 : 3 * (h[k - 1] + h[k]) /
+		                                       ((2 * h[k] + h[k - 1]) / del[k - 1] +
+		                                        (h[k] + 2 * h[k - 1]) / del[k]);
+	d[0] = ((2 * h[0] + h[1]) * del[0] - h[0] * del[1]) / (h[0] + h[1]);
+	if (d[0] * del[0] <= 0)
+		d[0] = 0;
+	d[NK - 1] = 0;
+	s = fabs(s);
+	if (!(s < ref_s[NK - 1]))
+		return 0.0;
+	int k = 0;
+	while (s >= ref_s[k + 1])
+		k++;
+	double x = (s - ref_s[k]) / h[k];
+	double h00 = (1 + 2 * x) * (1 - x) * (1 - x), h10 = x * (1 - x) * (1 - x);
+	double h01 = x * x * (3 - 2 * x), h11 = x * x * (x - 1);
+	return h00 * ref_g[k] + h10 * h[k] * d[k] + h01 * ref_g[k + 1] + h11 * h[k] * d[k + 1];
+}
+
 static void test_kind_names(void)
 {
 	plenum_model_kind k;
@@ -46,11 +124,11 @@ static void test_kind_names(void)
 	CHECK_NEAR(plenum_model_kind_dt(PLENUM_MODEL_PAPER), 0.05, 0);
 }
 
-/* F = C A (P_plenum - P_ambient) with C = 2 Cd Cv sin(a) cos(a), the jet's
- * momentum flux 2 Cd Cv A dP resolved on the cone (docs/physics.md); the
- * paper's model keeps its get_air_force, 2 A dP sin(a).  For a #30 drill
- * (0.1285 in) at 1500 Pa and 30 deg: C = 2 * 0.6 * 0.98 * 0.5 * 0.8660 =
- * 0.50922, 0.509 times the paper's 1. */
+/* F = C A (P_plenum - P_ambient) phi with the CFD study's C, 0.536 at its
+ * #32 Cd of 0.7196, and each drill's Cd relative to #32's (docs/cfd.md);
+ * the paper's model keeps its get_air_force, 2 A dP sin(a).  A #30 drill
+ * (0.1285 in) lies between #32 (0.116 in, Cd 0.7196) and #25 (0.1495 in,
+ * Cd 0.7295). */
 static void test_jet_force(void)
 {
 	plenum_design d;
@@ -65,8 +143,14 @@ static void test_jet_force(void)
 	CHECK(find(mp, 1, &hp) != NULL);
 	double dia = 0.1285 * IN, area = M_PI * dia * dia / 4;
 	CHECK_NEAR(h.diameter, dia, 1e-15);
-	CHECK_NEAR(plenum_jet_coefficient(&d), 0.509223, 1e-6);
-	CHECK_NEAR(h.force, 2 * 0.6 * 0.98 * 0.5 * sqrt(3) / 2 * area * 1500, 1e-12);
+	CHECK_NEAR(plenum_jet_coefficient(&d), 0.536, 1e-12);
+	double ratio = (0.7196 + (0.7295 - 0.7196) * (0.1285 - 0.116) / (0.1495 - 0.116)) / 0.7196;
+	CHECK_NEAR(plenum_jet_discharge_ratio(dia), ratio, 1e-12);
+	CHECK_NEAR(h.force, 0.536 * ratio * area * 1500, 1e-12);
+	/* A measured Cd scales the derived C as the momentum flux does. */
+	d.air.discharge = 0.65;
+	CHECK_NEAR(plenum_jet_coefficient(&d), 0.536 * 0.65 / 0.7196, 1e-12);
+	d.air.discharge = PLENUM_JET_CD_CFD;
 	CHECK_NEAR(hp.force, 2 * area * 1500 * 0.5, 1e-12);
 	/* A point mass: the simple pendulum. */
 	CHECK_NEAR(plenum_model_omega(m), sqrt(9.8 / 0.445), 1e-12);
@@ -115,8 +199,9 @@ static void test_rigid_pendulum(void)
 	plenum_design_free(&d);
 }
 
-/* The calibration's jet coefficient is k d / (A dP) and its Q solves the
- * halving count exactly; deflections the model cannot make are refused. */
+/* The calibration's jet coefficient is k d / (A dP phi(d)) and its Q
+ * solves the halving count exactly; deflections the model cannot make
+ * are refused. */
 static void test_calibration(void)
 {
 	plenum_design d;
@@ -131,31 +216,33 @@ static void test_calibration(void)
 	CHECK(d.calibration.present);
 	double dia = plenum_drill_diameter(32), area = M_PI * dia * dia / 4;
 	double k = 0.006 * 9.8 / 0.445;
-	CHECK_NEAR(plenum_jet_coefficient(&d), k * 0.006 / (area * 13 * 9.80665), 1e-12);
-	CHECK_NEAR(plenum_jet_coefficient(&d), 0.9121, 1e-4);
+	/* 13 mmH2O lies below 130 Pa: the 130 Pa profile. */
+	CHECK(ref_load(130, NULL, NULL, NULL));
+	double phi6 = ref_profile(0.006 / 0.019) / 0.536;
+	CHECK_NEAR(plenum_jet_coefficient(&d), k * 0.006 / (area * 13 * 9.80665 * phi6), 1e-6);
+	printf("#   6 mm at 13 mmH2O: share %.4f of the jet, C %.4f\n", phi6, plenum_jet_coefficient(&d));
 	double q = plenum_design_quality(&d);
 	CHECK_NEAR(q, sqrt(pow(M_PI * 40 / M_LN2, 2) + 0.25), 1e-9);
 	/* with Q, the damped period T_d = 2 pi / (w sqrt(1 - 1 / (4 Q^2))) and
 	 * the amplitude's e-folding time 2 Q / w give exactly 40 swings to half */
 	double w = 1.0, td = 2 * M_PI / (w * sqrt(1 - 1 / (4 * q * q)));
 	CHECK_NEAR(2 * q / w * M_LN2 / td, 40, 1e-9);
-	/* Inside the rim's fade the spring balances the share phi(d) of the
-	 * jet that reaches the cone: k d = C A P phi(d).  The #32 hole's rim
-	 * fades over 1.2 (r0 + 0.094 (5 mm + 19 mm / tan 30 deg)) either side
-	 * of the 19 mm rim. */
+	/* Toward the rim the spring balances the share phi(d) of the jet that
+	 * reaches the cone: k d = C A P phi(d), 16 mm at 40 mmH2O (392 Pa,
+	 * between the study's pressures: its points interpolated in log dP). */
 	plenum_calibration fade = c;
 	fade.deflection = 0.016;
 	fade.pressure = 40 * 9.80665;
-	double wr = 1.2 * (dia / 2 + 0.094 * (0.005 + 0.019 * sqrt(3))), u = (0.016 - (0.019 - wr)) / (2 * wr);
-	double phi = 1 - u * u * (3 - 2 * u);
+	CHECK(ref_load(fade.pressure, NULL, NULL, NULL));
+	double phi = ref_profile(0.016 / 0.019) / 0.536;
 	plenum_design e;
 	CHECK_EQ_INT(plenum_design_copy(&e, &d), 0);
 	CHECK_EQ_INT(plenum_design_calibrate(&e, &fade), 0);
-	CHECK_NEAR(plenum_jet_coefficient(&e), k * 0.016 / (area * fade.pressure * phi), 1e-12);
+	CHECK_NEAR(plenum_jet_coefficient(&e), k * 0.016 / (area * fade.pressure * phi), 1e-6);
 	printf("#   16 mm at 40 mmH2O: share %.4f of the jet, C %.4f\n", phi, plenum_jet_coefficient(&e));
 	plenum_design_free(&e);
 	plenum_calibration bad = c;
-	bad.deflection = 0.019 + wr + 1e-4; /* past the jet's reach */
+	bad.deflection = 1.3 * 0.019 + 1e-5; /* past the jet's reach, the profile's last offset */
 	CHECK(plenum_design_calibrate(&d, &bad) == PLENUM_EINPUT);
 	CHECK_CONTAINS(plenum_error_message(), "reaches the cone only within");
 	bad.deflection = 0.012;
@@ -178,31 +265,31 @@ static void test_calibration(void)
 
 /* The physical jet pushes the cone away from the hole, the paper's pulls
  * it toward; at the centre the jet gives no force; outside the cone
- * radius only the restoring force acts. */
+ * radius (the paper's) or the profile's last offset (the physical
+ * model's) only the restoring force acts.  Between, the physical push is
+ * the CFD study's profile, here the test's own interpolation of
+ * data/jet-force.tsv (1500 Pa). */
 static void test_directions(void)
 {
 	plenum_design d;
 	device(&d);
 	plenum_design_clear_holes(&d);
 	plenum_design_add_hole(&d, 1, 0.01, 0.0, 30);
-	double w2 = 9.8 / 0.445;
-	/* The #30 hole's jet (docs/driven.md): half-width r0 + 0.094 z at the
-	 * apex (z = 5 mm) and at the rim (z = 5 mm + 19 mm / tan 30 deg); the
-	 * apex fades in over 1.2 b, the rim out over 1.2 b either side of it. */
-	double r0 = 0.1285 * IN / 2;
-	double wa = 1.2 * (r0 + 0.094 * 0.005), wr = 1.2 * (r0 + 0.094 * (0.005 + 0.019 * sqrt(3)));
+	double w2 = 9.8 / 0.445, dia = 0.1285 * IN, area = M_PI * dia * dia / 4;
+	CHECK(ref_load(1500, NULL, NULL, NULL));
 	for (int k = 0; k < 2; k++) {
-		double F = (k ? 2 * 0.5 : 2 * 0.6 * 0.98 * 0.5 * sqrt(3) / 2) * M_PI *
-		           pow(0.1285 * IN, 2) / 4 * 1500;
+		/* The paper's whole force; the physical model's per unit of the
+		 * profile's F / (A dP). */
+		double F = k ? 2 * 0.5 * area * 1500 : plenum_jet_discharge_ratio(dia) * area * 1500;
 		plenum_model_options o = PLENUM_MODEL_OPTIONS_INIT;
 		o.kind = k ? PLENUM_MODEL_PAPER : PLENUM_MODEL_PHYSICAL;
 		plenum_model *m = NULL;
 		CHECK_EQ_INT(plenum_model_new(&m, &d, &o), 0);
 		double ax, ay, sign = k ? -1.0 : 1.0;
-		/* 5 mm to the right of the hole: pushed right (physical) with the
-		 * whole force, past the apex's fade and inside the rim's. */
+		double g5 = k ? 1.0 : ref_profile(0.005 / 0.019), g10 = k ? 1.0 : ref_profile(0.010 / 0.019);
+		/* 5 mm to the right of the hole: pushed right (physical). */
 		plenum_model_accel(m, 0.015, 0.0, 0, 0, &ax, &ay);
-		CHECK_NEAR(ax, sign * F / 0.009 - w2 * 0.015, 1e-12);
+		CHECK_NEAR(ax, sign * F * g5 / 0.009 - w2 * 0.015, 1e-7 * F / 0.009);
 		CHECK_NEAR(ay, 0.0, 1e-15);
 		/* Exactly over the centre: no jet force, no NaN. */
 		plenum_model_accel(m, 0.01, 0.0, 0, 0, &ax, &ay);
@@ -211,31 +298,85 @@ static void test_directions(void)
 		/* At the origin the hole 10 mm to the right pushes left
 		 * (physical) or pulls right (paper). */
 		plenum_model_accel(m, 0.0, 0.0, 0, 0, &ax, &ay);
-		CHECK_NEAR(ax, -sign * F / 0.009, 1e-12);
+		CHECK_NEAR(ax, -sign * F * g10 / 0.009, 1e-7 * F / 0.009);
 		if (k) {
 			/* 20 mm away (outside the 19 mm cone): the paper's jet stops. */
 			plenum_model_accel(m, 0.01, 0.02, 0, 0, &ax, &ay);
 			CHECK_NEAR(ax, -w2 * 0.01, 1e-15);
 			CHECK_NEAR(ay, -w2 * 0.02, 1e-15);
 		} else {
-			/* 1 mm from the axis: inside the apex's fade, t (2 - t). */
-			double t = 0.001 / wa;
-			plenum_model_accel(m, 0.011, 0.0, 0, 0, &ax, &ay);
-			CHECK_NEAR(ax, F / 0.009 * t * (2 - t) - w2 * 0.011, 1e-12);
-			/* 20 mm away, inside the rim's fade: the smoothstep's share. */
-			double u = (0.020 - (0.019 - wr)) / (2 * wr);
-			plenum_model_accel(m, 0.01, 0.02, 0, 0, &ax, &ay);
-			CHECK_NEAR(ax, -w2 * 0.01, 1e-15);
-			CHECK_NEAR(ay, F / 0.009 * (1 - u * u * (3 - 2 * u)) - w2 * 0.02, 1e-12);
-			/* Past the support, 19 mm + wr: only the restoring force. */
-			double y = 0.019 + wr + 1e-6;
+			/* Every 0.1 mm out to past the last offset, within 1e-5 of the
+			 * jet's whole push (the model carries phi / rho by cells of
+			 * 0.19 mm, src/sim/profile.c); 1 mm from the axis is in the
+			 * first interval, 20 mm past the rim. */
+			double worst = 0;
+			for (int i = 1; i <= 260; i++) {
+				double r = 1e-4 * i;
+				plenum_model_accel(m, 0.01, r, 0, 0, &ax, &ay);
+				worst = fmax(worst, fabs(ay + w2 * r - F * ref_profile(r / 0.019) / 0.009) / (F / 0.009));
+				CHECK_NEAR(ax, -w2 * 0.01, 1e-15);
+			}
+			CHECK(worst < 1e-5);
+			/* Past the support, 1.3 r_cone: only the restoring force. */
+			double y = 1.3 * 0.019 + 1e-6;
 			plenum_model_accel(m, 0.01, y, 0, 0, &ax, &ay);
 			CHECK_NEAR(ay, -w2 * y, 1e-15);
-			printf("#   #30 jet: apex fade %.2f mm, rim fade %.2f-%.2f mm; 20 mm from it %.3f of F\n",
-			       wa * 1e3, (0.019 - wr) * 1e3, (0.019 + wr) * 1e3, 1 - u * u * (3 - 2 * u));
+			printf("#   #30 jet at 1500 Pa: 1, 10 and 20 mm from it %.3f, %.3f and %.3f of A dP; "
+			       "the model against the test's interpolation within %.2g of the plateau\n",
+			       ref_profile(1.0 / 19), g10, ref_profile(20.0 / 19), worst);
 		}
 		plenum_model_free(m);
 	}
+	plenum_design_free(&d);
+}
+
+/* The model's push at the study's check offsets, which the interpolation
+ * does not use (data/jet-force.tsv, used_for check, at 0.33, 0.72 and
+ * 1.10 r_cone; 0.39 is the mesh study's): within 0.06 A dP at both
+ * pressures, the scatter of the computed points between neighbouring
+ * offsets, each meshed apart (docs/cfd.md). */
+static void test_profile_checks(void)
+{
+	plenum_design d;
+	device(&d);
+	plenum_design_clear_holes(&d);
+	plenum_design_add_hole(&d, 1, 0.0, 0.0, 32);
+	double ps[2] = {130, 1500};
+	for (int k = 0; k < 2; k++) {
+		double cs[8], cv[8];
+		int nc = 0;
+		CHECK(ref_load(ps[k], cs, cv, &nc));
+		CHECK_EQ_INT(nc, 3);
+		double worst = 0;
+		for (int i = 0; i < nc; i++) {
+			double g = plenum_jet_profile(ps[k], cs[i]) * PLENUM_JET_C_CFD;
+			printf("#   %4.0f Pa, %.2f r_cone: computed %.4f, the model %.4f A dP (%+.4f)\n", ps[k],
+			       cs[i], cv[i], g, g - cv[i]);
+			worst = fmax(worst, fabs(g - cv[i]));
+		}
+		CHECK(worst < 0.06);
+		/* At the fit points the model is the table. */
+		for (int i = 1; i < NK - 1; i++)
+			CHECK_NEAR(plenum_jet_profile(ps[k], ref_s[i]) * PLENUM_JET_C_CFD, ref_g[i], 1e-9);
+		CHECK(plenum_jet_profile(ps[k], 0.0) == 0.0);
+		CHECK(plenum_jet_profile(ps[k], 1.3) == 0.0);
+	}
+	/* PLENUM_JET_C_CFD is C as calibrate measures it on the built device:
+	 * the 0.1322 N/m pendulum over a #32 hole at 130 Pa settles where
+	 * k d = F(d), and there F / (A dP) is 0.536. */
+	CHECK(ref_load(130, NULL, NULL, NULL));
+	double area = M_PI * pow(plenum_drill_diameter(32), 2) / 4, k = 0.006 * 9.8 / 0.445 * 1.0;
+	double lo = 1e-4, hi = 0.010;
+	for (int i = 0; i < 100; i++) {
+		double mid = 0.5 * (lo + hi);
+		if (k * mid < ref_profile(mid / 0.019) * area * 130)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	printf("#   the built pendulum (%.4f N/m) settles %.2f mm off a #32 hole at 130 Pa: C %.4f\n", k,
+	       lo * 1e3, ref_profile(lo / 0.019));
+	CHECK_NEAR(ref_profile(lo / 0.019), PLENUM_JET_C_CFD, 5e-4);
 	plenum_design_free(&d);
 }
 
@@ -370,8 +511,10 @@ static void test_flow_supply(void)
 	double cfm = 0.028316846592 / 60;
 	CHECK_NEAR(d.air.flow, 3 * cfm, 1e-15);
 	double area = 0;
-	for (size_t i = 0; i < d.nholes; i++)
-		area += M_PI * pow(plenum_hole_diameter(&d.holes[i]), 2) / 4;
+	for (size_t i = 0; i < d.nholes; i++) {
+		double dia = plenum_hole_diameter(&d.holes[i]);
+		area += M_PI * dia * dia / 4 * plenum_jet_discharge_ratio(dia);
+	}
 	double v = d.air.flow / (d.air.discharge * area);
 	double p = plenum_design_plenum_pressure(&d);
 	CHECK_NEAR(p - d.air.ambient_pressure, 0.5 * d.air.density * v * v, 1e-9);
@@ -567,7 +710,10 @@ static void test_jet_drag(void)
 	 * the push is the whole jet's. */
 	double ax, ay, bx, by, push;
 	plenum_model_accel(md, 0, 0, 0, 0, &ax, &ay);
-	push = hypot(ax, ay);
+	/* The drag goes with the jet's whole strength, not the profile's
+	 * share of it. */
+	plenum_model_hole jh = plenum_model_get_hole(md, 0);
+	push = jh.force / plenum_model_mass(md);
 	double z = PLENUM_CONE_GAP + 0.010 / tan(a);
 	double g = push / tan(a) / u0 * fmax(1.0, PLENUM_JET_ENTRAIN * z / de);
 	printf("#   the jet's drag 10 mm from a #30 hole at %.0f Pa: %.4g /s (jet %.3g m/s, entrainment %.3g); "
@@ -620,6 +766,7 @@ int main(void)
 	RUN(test_driven_jet);
 	RUN(test_jet_drag);
 	RUN(test_directions);
+	RUN(test_profile_checks);
 	RUN(test_potential);
 	RUN(test_canonical_order);
 	RUN(test_grid_matches_all);

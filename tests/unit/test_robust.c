@@ -86,10 +86,15 @@ static void test_ample_supply(void)
 /* One #32 hole under the rest point of a calibrated designs/default.xml
  * at 13 mmH2O: the field is rotationally symmetric, so every release from
  * rest swings on a line through the hole, which is regular motion.  The
- * continuous jets read it so: the mean exponent is 0.108 /s, and only
- * releases of nearly the hill top's energy reach the chaos weight's floor
- * of 0.2 /s (2 of 128, J 5.6e-5).  The jets that flipped at the axis and
- * stopped at the rim read 0.176 /s and a chaotic fraction of 0.07 here. */
+ * continuous jets read it so: the mean exponent lies well below the chaos
+ * weight's floor of 0.2 /s, and J is near 0.  A few releases of nearly
+ * the hill top's energy cross the floor over 30 s: near the separatrix a
+ * regular orbit's finite-time exponent goes as ln(A T) / T with a large
+ * shear A (docs/objective.md).  That is what tells them from chaos, whose
+ * exponent keeps its value as T grows: run four times as long, every one
+ * of them falls below the floor, and to at most half its 30 s value.  The
+ * jets that flipped at the axis and stopped at the rim read 0.176 /s and
+ * a chaotic fraction of 0.07 here. */
 static void test_integrable_reads_regular(void)
 {
 	plenum_design d;
@@ -105,10 +110,13 @@ static void test_integrable_reads_regular(void)
 	CHECK_EQ_INT(plenum_design_add_hole(&d, 1, 0.0, 0.0, 32), 0);
 	plenum_eval_options o = PLENUM_EVAL_OPTIONS_INIT;
 	o.pressure = 13 * 9.80665;
-	plenum_eval_result r;
-	plenum_eval_release rel[PLENUM_EVAL_RELEASES];
+	plenum_eval_result r, r4;
+	static plenum_eval_release rel[PLENUM_EVAL_RELEASES], rel4[PLENUM_EVAL_RELEASES];
 	CHECK_EQ_INT(plenum_evaluate_releases(&r, rel, &d, &o), 0);
-	double worst = -1, worst_away = -1;
+	o.duration *= 4;
+	CHECK_EQ_INT(plenum_evaluate_releases(&r4, rel4, &d, &o), 0);
+	double worst = -1, worst4 = -1, worst_ratio = 0;
+	unsigned over = 0;
 	plenum_model *m = NULL;
 	plenum_model_options mo = PLENUM_MODEL_OPTIONS_INIT;
 	mo.pressure = o.pressure;
@@ -117,23 +125,23 @@ static void test_integrable_reads_regular(void)
 	for (unsigned k = 0; k < r.releases; k++) {
 		double e = plenum_model_potential(m, rel[k].x0, rel[k].y0) / v0;
 		worst = fmax(worst, rel[k].lyapunov);
-		if (fabs(e - 1.0) > 0.05)
-			worst_away = fmax(worst_away, rel[k].lyapunov);
-		if (rel[k].lyapunov > 0.2)
-			printf("#   release %u at (%.1f, %.1f) mm: lyapunov %.3f /s, energy %.4f of the hill top's\n", k,
-			       rel[k].x0 * 1e3, rel[k].y0 * 1e3, rel[k].lyapunov, e);
+		worst4 = fmax(worst4, rel4[k].lyapunov);
+		if (rel[k].lyapunov > 0.2) {
+			over++;
+			worst_ratio = fmax(worst_ratio, rel4[k].lyapunov / rel[k].lyapunov);
+			printf("#   release %u at (%.1f, %.1f) mm: lyapunov %.3f /s over 30 s, %.3f over 120 s; "
+			       "energy %.4f of the hill top's\n",
+			       k, rel[k].x0 * 1e3, rel[k].y0 * 1e3, rel[k].lyapunov, rel4[k].lyapunov, e);
+		}
 	}
 	plenum_model_free(m);
 	printf("#   one centred hole: J %.2g, chaotic fraction %.4f, mean lyapunov %.4f /s, largest %.4f /s; "
-	       "away from the hill top's energy the largest is %.4f /s\n",
-	       r.objective, r.chaotic_fraction, r.lyapunov, worst, worst_away);
-	/* A release whose energy lies within 5 % of the hill top's crawls over
-	 * it: near the separatrix a regular orbit's finite-time exponent grows
-	 * as ln(A n) / T with a large shear A (docs/objective.md); every other
-	 * release reads below the floor. */
-	CHECK_MSG(worst_away < 0.2, "a release's exponent %.4f /s", worst_away);
+	       "over 120 s: mean %.4f, largest %.4f /s\n",
+	       r.objective, r.chaotic_fraction, r.lyapunov, worst, r4.lyapunov, worst4);
+	CHECK_MSG(over <= 4, "%u releases above the floor", over);
+	CHECK_MSG(worst4 < 0.2, "a release's exponent over 120 s %.4f /s", worst4);
+	CHECK_MSG(worst_ratio <= 0.5, "an exponent over 120 s is %.2f of its 30 s value", worst_ratio);
 	CHECK_MSG(r.lyapunov < 0.12, "mean exponent %.4f /s", r.lyapunov);
-	CHECK_MSG(r.chaotic_fraction <= 2.0 / 128, "chaotic fraction %.4f", r.chaotic_fraction);
 	CHECK_MSG(r.objective < 1e-4, "J %.3g", r.objective);
 	plenum_design_free(&d);
 }

@@ -193,9 +193,9 @@ static void test_events(void)
 	for (size_t i = 0; i < ev.n; i++) {
 		plenum_model_hole h = plenum_model_get_hole(m, ev.items[i].hole);
 		CHECK_EQ_INT(h.id, ev.items[i].hole_id);
-		/* The jet's support: the cone radius and its rim's fade,
-		 * 1.2 (r0 + 0.094 (5 mm + rc / tan 30 deg)) (docs/driven.md). */
-		double sup = rc + 1.2 * (h.diameter / 2 + 0.094 * (0.005 + rc * sqrt(3.0)));
+		/* The jet's support: the computed profile's last offset,
+		 * 1.3 r_cone (docs/cfd.md). */
+		double sup = 1.3 * rc;
 		double off = fabs(hypot(ev.items[i].x - h.x, ev.items[i].y - h.y) - sup);
 		worst = off > worst ? off : worst;
 		CHECK(ev.items[i].t >= last);
