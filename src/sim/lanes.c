@@ -183,18 +183,11 @@ vrecords_paired(const double *const list[LANES], uint32_t i, vrec *r)
 	r->ha = _mm256_unpacklo_pd(hi, hi);
 }
 
-/* The profile at U cells of each lane (plenum_profile_at_'s operations):
- * the cell's four coefficients, one row per lane, gathered.  A lane at
- * or past the last cell (outside, masked by the caller) reads the last. */
-__attribute__((target("avx2"), always_inline)) static inline __m256d vprofile(const vconst *c,
-                                                                              __m256d U)
+/* The profile's rows of cells k0-k3, one per lane, gathered into its four
+ * coefficients' vectors q. */
+__attribute__((target("avx2"), always_inline)) static inline void
+vprofile_rows(const vconst *c, uint32_t k0, uint32_t k1, uint32_t k2, uint32_t k3, __m256d q[4])
 {
-	__m128i K = _mm256_cvttpd_epi32(_mm256_min_pd(U, c->plast));
-	__m256d T = _mm256_sub_pd(U, _mm256_cvtepi32_pd(K));
-	/* Two 64-bit moves rather than four 32-bit extractions. */
-	uint64_t k01 = (uint64_t)_mm_cvtsi128_si64(K), k23 = (uint64_t)_mm_extract_epi64(K, 1);
-	uint32_t k0 = (uint32_t)k01, k1 = (uint32_t)(k01 >> 32);
-	uint32_t k2 = (uint32_t)k23, k3 = (uint32_t)(k23 >> 32);
 	/* Lanes 0 and 2, 1 and 3 in one vector each, then their low and
 	 * high halves: cheaper than a whole transpose. */
 	__m256d p02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(c->prof[k0])),
@@ -205,12 +198,42 @@ __attribute__((target("avx2"), always_inline)) static inline __m256d vprofile(co
 	                                   _mm_load_pd(c->prof[k2] + 2), 1);
 	__m256d r13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(c->prof[k1] + 2)),
 	                                   _mm_load_pd(c->prof[k3] + 2), 1);
-	__m256d q[4] = {_mm256_unpacklo_pd(p02, p13), _mm256_unpackhi_pd(p02, p13),
-	                _mm256_unpacklo_pd(r02, r13), _mm256_unpackhi_pd(r02, r13)};
+	q[0] = _mm256_unpacklo_pd(p02, p13);
+	q[1] = _mm256_unpackhi_pd(p02, p13);
+	q[2] = _mm256_unpacklo_pd(r02, r13);
+	q[3] = _mm256_unpackhi_pd(r02, r13);
+}
+
+/* The profile at U cells of each lane (plenum_profile_at_'s operations):
+ * the cell's four coefficients, one row per lane, gathered.  A lane at
+ * or past the last cell (outside, masked by the caller) reads the last. */
+__attribute__((target("avx2"), always_inline)) static inline __m256d vprofile(const vconst *c,
+                                                                              __m256d U, int paired)
+{
+	__m128i K = _mm256_cvttpd_epi32(_mm256_min_pd(U, c->plast));
+	__m256d T = _mm256_sub_pd(U, _mm256_cvtepi32_pd(K));
+	/* Two 64-bit moves rather than four 32-bit extractions. */
+	uint64_t k01 = (uint64_t)_mm_cvtsi128_si64(K), k23 = (uint64_t)_mm_extract_epi64(K, 1);
+	uint32_t k0 = (uint32_t)k01, k1 = (uint32_t)(k01 >> 32);
+	uint32_t k2 = (uint32_t)k23, k3 = (uint32_t)(k23 >> 32);
+	__m256d q[4];
+	if (paired && k0 == k1 && k2 == k3) {
+		/* A release and its shadow, a hair apart, nearly always share a
+		 * cell: two rows, each doubled. */
+		__m256d a = _mm256_load_pd(c->prof[k0]), b = _mm256_load_pd(c->prof[k2]);
+		__m256d lo = _mm256_permute2f128_pd(a, b, 0x20), hi = _mm256_permute2f128_pd(a, b, 0x31);
+		q[0] = _mm256_unpacklo_pd(lo, lo);
+		q[1] = _mm256_unpackhi_pd(lo, lo);
+		q[2] = _mm256_unpacklo_pd(hi, hi);
+		q[3] = _mm256_unpackhi_pd(hi, hi);
+	} else {
+		vprofile_rows(c, k0, k1, k2, k3, q);
+	}
 	__m256d LO = _mm256_add_pd(q[0], _mm256_mul_pd(T, q[1]));
 	__m256d HI = _mm256_add_pd(q[2], _mm256_mul_pd(T, q[3]));
 	return _mm256_add_pd(LO, _mm256_mul_pd(_mm256_mul_pd(T, T), HI));
 }
+
 
 /* A group's step in progress: the half-step velocity, the end, its
  * candidates and the sums over them so far. */
@@ -271,7 +294,7 @@ __attribute__((target("avx2"), always_inline)) static inline void vtrip(vwork *w
 	__m256d POS = _mm256_and_pd(IN, _mm256_cmp_pd(D2, c->zero, _CMP_GT_OQ));
 	/* A lane outside adds 0 * DX, a zero of either sign, to a sum that
 	 * began at +0: the sum the scalar step takes over its members alone. */
-	__m256d F = _mm256_and_pd(_mm256_mul_pd(r.ha, vprofile(c, U)), POS);
+	__m256d F = _mm256_and_pd(_mm256_mul_pd(r.ha, vprofile(c, U, paired)), POS);
 	w->SX = _mm256_add_pd(w->SX, _mm256_mul_pd(F, DX));
 	w->SY = _mm256_add_pd(w->SY, _mm256_mul_pd(F, DY));
 }

@@ -267,6 +267,7 @@ def motion_tables():
 # gmsh: {gmv}
 # lean_x_deg: the cone's axis turned about its apex in the offset's plane, positive tipping the rim away from the hole
 # lean_y_deg: turned across the offset, positive tipping the rim toward +y; domain full: no symmetry plane
+#   (Fy, across the offset, only there: on the half domain the mirror image cancels it)
 # forces over A dP as in data/jet-force.tsv (Fy across the offset); urans: pimpleFoam from the steady solution,
 #   statistics over the last two thirds of duration_s (mean, rms about it, the dominant frequency of the Hann-windowed force)
 # rerun: python3 tools/cfd/sweep.py --motion run [--only NAME]
@@ -277,7 +278,9 @@ case\tkind\tdrill\tpressure_pa\trho_over_rc\trefine\tlean_x_deg\tlean_y_deg\tdom
         if r is None or r.get("#case_hash") != h:
             continue
         for k, v in r.items():
-            if k.startswith("#"):
+            # on the half domain the y force is the half cone's, which its
+            # mirror image cancels
+            if k.startswith("#") or (c["domain"] == "half" and k.startswith("Fy")):
                 continue
             txt += (f"{c['name']}\t{c['kind']}\t{c['drill']}\t{c['pressure_pa']}\t{float(r['#rho_over_rc']):.4g}"
                     f"\t{c['refine']}\t{c['lean_x_deg']}\t{c['lean_y_deg']}\t{c['domain']}\t{k}\t{fmt(v, 6)}\n")
