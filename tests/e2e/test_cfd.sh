@@ -1,6 +1,7 @@
 #!/bin/sh
 # tests/e2e/test_cfd.sh: the committed CFD tables (data/jet-force.tsv and
-# data/cfd-*.tsv, docs/cfd.md) are the ones the committed case files
+# data/cfd-*.tsv, docs/cfd.md; data/cfd-motion.tsv with tools/cfd/motion/
+# too) are the ones the committed case files
 # describe: each carries the hash that tools/cfd/hash.sh prints for
 # tools/cfd/case/, so a change to a case file without a recomputed table
 # fails here.  The force table is well formed.  Runs no solver (seconds).
@@ -18,6 +19,13 @@ for f in jet-force.tsv cfd-verify.tsv cfd-checks.tsv cfd-mesh.tsv cfd-runs.tsv; 
 	h=$(sed -n 's/^# case_hash: //p' "$ROOT/data/$f" | head -n 1)
 	[ "$h" = "$hash" ] || fail "data/$f was computed by case files $h, the committed ones hash to $hash (rerun make cfd)"
 done
+# The leaning cone's and the transient case's table carries the hash of
+# tools/cfd/case/ and tools/cfd/motion/ together.
+mhash=$(sh "$ROOT/tools/cfd/hash.sh" motion)
+[ "$mhash" != "$hash" ] || fail "hash.sh motion printed the steady sweep's hash"
+h=$(sed -n 's/^# case_hash: //p' "$ROOT/data/cfd-motion.tsv" | head -n 1)
+[ "$h" = "$mhash" ] || fail "data/cfd-motion.tsv was computed by case files $h, the committed ones hash to $mhash (rerun python3 tools/cfd/sweep.py --motion run)"
+[ "$(grep -vc '^#' "$ROOT/data/cfd-motion.tsv")" -gt 50 ] || fail "data/cfd-motion.tsv has too few rows"
 end
 
 begin cfd/hash-sees-a-change
@@ -27,9 +35,15 @@ cp -R "$ROOT/tools/cfd" "$T/tools/cfd"
 rm -rf "$T/tools/cfd/case/__pycache__"
 h0=$(sh "$T/tools/cfd/hash.sh")
 [ "$h0" = "$hash" ] || fail "a copy of tools/cfd hashes to $h0, not $hash"
+m0=$(sh "$T/tools/cfd/hash.sh" motion)
+printf '#\n' >> "$T/tools/cfd/motion/lean.py"
+m1=$(sh "$T/tools/cfd/hash.sh" motion)
+[ "$m1" != "$m0" ] || fail "editing motion/lean.py left the motion hash at $m1"
+[ "$(sh "$T/tools/cfd/hash.sh")" = "$h0" ] || fail "editing motion/lean.py changed the steady sweep's hash"
 printf '#\n' >> "$T/tools/cfd/case/foam.py"
 h1=$(sh "$T/tools/cfd/hash.sh")
 [ "$h1" != "$h0" ] || fail "editing case/foam.py left the hash at $h1"
+[ "$(sh "$T/tools/cfd/hash.sh" motion)" != "$m1" ] || fail "editing case/foam.py left the motion hash"
 end
 
 begin cfd/force-table-well-formed
