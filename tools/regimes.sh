@@ -3,8 +3,9 @@
 # of designs/default.xml (N=50, seeds 1..N: `plenum random --base
 # designs/default.xml --seed S`) with --nominal on the held-out release
 # stream 7, in the four regimes of docs/objective.md ("Over what is
-# unknown"): the supply's stated 3 cfm with the jet coefficient C 0.51
-# (derived), 1.0 and 1.9 (set by calibrate), and 10 cfm with C 0.51.
+# unknown"): the supply's stated 3 cfm with the jet coefficient C 0.536
+# (the CFD study's, the default), 0.77 (the prior's top) and 1.0 (the
+# paper's formula; set by calibrate), and 10 cfm with C 0.536.
 # Prints a table: per regime the random layouts' J (min-max, median) and
 # each design's J and percentile among them, then the Spearman correlation
 # of the random layouts' J between the first regime and each other.
@@ -21,13 +22,13 @@ trap 'rm -rf "$tmp"' EXIT
 base=$root/designs/default.xml
 
 # regime NAME FILE: FILE is the base physics of the regime, a calibrated
-# copy of the default design (C = k d / (A P) for a #32 hole at 13 mmH2O:
-# deflections 3.36 mm, 6.58 mm and 12.50 mm give 0.51, 1.00 and 1.90).
-cp "$base" "$tmp/c051.xml"
-"$plenum" calibrate "$base" --drill '#32' --pressure 13mmH2O --deflection 6.58mm \
+# copy of the default design (C = k d / (A P phi(d)) for a #32 hole at
+# 13 mmH2O: deflections 5.09 mm and 6.70 mm give 0.770 and 1.000).
+cp "$base" "$tmp/c054.xml"
+"$plenum" calibrate "$base" --drill '#32' --pressure 13mmH2O --deflection 5.09mm \
+	-o "$tmp/c077.xml" 2>/dev/null
+"$plenum" calibrate "$base" --drill '#32' --pressure 13mmH2O --deflection 6.70mm \
 	-o "$tmp/c100.xml" 2>/dev/null
-"$plenum" calibrate "$base" --drill '#32' --pressure 13mmH2O --deflection 12.50mm \
-	-o "$tmp/c190.xml" 2>/dev/null
 sed 's/flow="3cfm"/flow="10cfm"/' "$base" > "$tmp/f10.xml"
 
 # with_holes PHYSICS LAYOUT OUT: LAYOUT's holes in PHYSICS's design.
@@ -51,7 +52,7 @@ score() { # PHYSICS LAYOUT: the nominal J on the held-out stream
 		--json "$tmp/x.xml" | sed -n 's/.*"objective":\([0-9.e+-]*\).*/\1/p'
 }
 
-for reg in c051 c100 c190 f10; do
+for reg in c054 c077 c100 f10; do
 	: > "$tmp/$reg.j"
 	i=1
 	while [ "$i" -le "$n" ]; do
@@ -65,12 +66,12 @@ for reg in c051 c100 c190 f10; do
 done
 
 # KEEP=DIR keeps each regime's J of the random layouts, one a line.
-[ -z "${KEEP:-}" ] || { mkdir -p "$KEEP"; for reg in c051 c100 c190 f10; do cp "$tmp/$reg.j" "$KEEP/"; done; }
+[ -z "${KEEP:-}" ] || { mkdir -p "$KEEP"; for reg in c054 c077 c100 f10; do cp "$tmp/$reg.j" "$KEEP/"; done; }
 
 label() {
 	case $1 in
-	c051) echo "3 cfm, C 0.51" ;; c100) echo "3 cfm, C 1.0" ;;
-	c190) echo "3 cfm, C 1.9" ;; f10) echo "10 cfm, C 0.51" ;;
+	c054) echo "3 cfm, C 0.536" ;; c077) echo "3 cfm, C 0.77" ;;
+	c100) echo "3 cfm, C 1.0" ;; f10) echo "10 cfm, C 0.536" ;;
 	esac
 }
 
@@ -79,7 +80,7 @@ for d in "$@"; do printf ' %s: J, percentile |' "$(basename "$d" .xml)"; done
 printf '\n| --- | --- |'
 for d in "$@"; do printf ' --- |'; done
 printf '\n'
-for reg in c051 c100 c190 f10; do
+for reg in c054 c077 c100 f10; do
 	sort -g "$tmp/$reg.j" > "$tmp/$reg.s"
 	printf '| %s | %s |' "$(label $reg)" "$(awk '{ v[NR] = $1 } END {
 		m = NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2
@@ -116,8 +117,8 @@ spearman() {
 			printf "%.2f", s / sqrt(sa * sb)
 		}'
 }
-printf '\nSpearman of the random layouts'"'"' J against 3 cfm, C 0.51:'
-for reg in c100 c190 f10; do
-	printf ' %s %s;' "$(label $reg)" "$(spearman "$tmp/c051.j" "$tmp/$reg.j")"
+printf '\nSpearman of the random layouts'"'"' J against 3 cfm, C 0.536:'
+for reg in c077 c100 f10; do
+	printf ' %s %s;' "$(label $reg)" "$(spearman "$tmp/c054.j" "$tmp/$reg.j")"
 done
 printf '\n'

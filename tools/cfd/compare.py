@@ -1,15 +1,16 @@
-"""The physical model's push against the computed one, at every computed
-offset of data/jet-force.tsv (gap 5 mm, the model's PLENUM_CONE_GAP):
+"""The control-volume estimate's push against the computed one, at every
+computed offset of data/jet-force.tsv (gap 5 mm, PLENUM_CONE_GAP):
 
     python3 tools/cfd/compare.py [C]
 
-The model pushes C A dP phi(rho) away from the hole, phi the finite jet's
-share of docs/physics.md ("The jet's profile across the cone"): over the
-apex t (2 - t), t = rho / w_apex; across the rim the smoothstep
-1 - u^2 (3 - 2 u), u = (rho - (r_cone - w_rim)) / (2 w_rim); the widths
-1.2 (r0 + 0.094 z) at the apex's height and at the rim's (plenum_jet_share
-in src/sim/model.c, the same formulas).  C defaults to the derived 0.509
-of docs/physics.md.  Prints, per drill and pressure, each offset's
+The estimate, which the physical model took before it took the computed
+profile (docs/physics.md, "Where the control-volume estimate was right,
+and where wrong"), pushes C A dP phi(rho) away from the hole, phi the
+finite jet's share: over the apex t (2 - t), t = rho / w_apex; across the
+rim the smoothstep 1 - u^2 (3 - 2 u), u = (rho - (r_cone - w_rim)) /
+(2 w_rim); the widths 1.2 (r0 + 0.094 z) at the apex's height and at the
+rim's (the driven model's jet widths, jet_widths in src/sim/model.c).  C
+defaults to that estimate's 0.509.  Prints, per drill and pressure, each offset's
 computed and modelled Fx / (A dP), their difference, and the mean and
 largest absolute difference over the plateau (0.13 to 0.65 r_cone), the
 rim (0.78 to 1.3) and the apex (below 0.13)."""
