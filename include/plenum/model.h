@@ -207,7 +207,7 @@ double plenum_model_energy(const plenum_model *m, double x, double y, double vx,
  * deepest sum of wells. */
 double plenum_model_reach(const plenum_model *m, double e);
 /* Does hole i's jet (canonical index) reach the tip at (x, y)?  Within its
- * support (the cone radius plus its rim's fade) for the physical model,
+ * support (1.3 cone radii, the computed push's last offset) for the physical model,
  * within the cone radius for the others. */
 int plenum_model_hole_acts(const plenum_model *m, size_t i, double x, double y);
 

@@ -39,7 +39,7 @@ typedef struct {
 } plenum_state;
 
 /* A hole interaction: the tip entering or leaving a hole's jet (its
- * support, the cone radius and the rim's fade, in the physical model; the
+ * support, 1.3 cone radii, the computed push's last offset, in the physical model; the
  * cone radius in the others), seen at the end of the step that crosses. */
 typedef enum { PLENUM_EVENT_ENTER, PLENUM_EVENT_LEAVE } plenum_event_kind;
 const char *plenum_event_kind_to_string(plenum_event_kind k);
