@@ -200,11 +200,14 @@ symbols: $(BUILD)/libplenum.a
 	echo "symbols: every exported symbol starts with plenum_"
 
 # The CFD study of one jet on the cone (docs/cfd.md): every case of
-# tools/cfd/cases.tsv, one OpenFOAM process at nice 19, resumable (a rerun
-# skips the finished cases); it rewrites data/jet-force.tsv and data/cfd-*.tsv.
+# tools/cfd/cases.tsv, then of tools/cfd/motion/cases.tsv (the leaning cone
+# and the transient case), one OpenFOAM process at nice 19, resumable (a
+# rerun skips the finished cases); it rewrites data/jet-force.tsv and
+# data/cfd-*.tsv.
 cfd:
 	@sh tools/install-deps.sh cfd
 	@nice -n 19 python3 tools/cfd/sweep.py run
+	@nice -n 19 python3 tools/cfd/sweep.py --motion run
 
 # The axisymmetric verification cases only (minutes each).
 cfd-verify:
@@ -214,6 +217,7 @@ cfd-verify:
 
 cfd-tables:
 	@python3 tools/cfd/sweep.py tables
+	@python3 tools/cfd/sweep.py --motion tables
 
 # One coarse case recomputed from nothing against its committed row (about
 # a minute); not in `make check`, whose budget OpenFOAM's install would
