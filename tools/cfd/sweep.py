@@ -187,6 +187,10 @@ def tables():
     h = case_hash()
     ofv, gmv = versions()
     os.makedirs(DATA, exist_ok=True)
+    if not any(done(c["name"], h) for c in cases()):
+        # a build without results (a fresh clone) keeps the committed tables
+        print(f"cfd: no result in {RESULTS} carries the hash {h}: data/ kept", file=sys.stderr)
+        return
     rows, mesh, verify, runs = [], [], [], []
     for c in cases():
         r = read_result(c["name"])
@@ -259,6 +263,9 @@ def tables():
 def motion_tables():
     """data/cfd-motion.tsv: one row per finished case and quantity."""
     h = case_hash()
+    if not any(done(c["name"], h) for c in cases()):
+        print(f"cfd: no result in {RESULTS} carries the hash {h}: data/ kept", file=sys.stderr)
+        return
     ofv, gmv = versions()
     txt = f"""# table: the leaning cone and the transient case (docs/cfd.md, docs/driven.md)
 # case_hash: {h}
