@@ -77,7 +77,6 @@ static void jet_widths(const plenum_pendulum *p, double dia, double *w_apex, dou
 
 double plenum_jet_share(const plenum_design *d, double dp, double rho)
 {
-	(void)d;
 	return plenum_jet_profile(dp, rho / d->pendulum.cone_radius);
 }
 
