@@ -201,23 +201,28 @@ symbols: $(BUILD)/libplenum.a
 
 # The CFD study of one jet on the cone (docs/cfd.md): every case of
 # tools/cfd/cases.tsv, then of tools/cfd/motion/cases.tsv (the leaning cone
-# and the transient case), one OpenFOAM process at nice 19, resumable (a
+# and the transient case) and of tools/cfd/nozzle/cases.tsv (the top-hat
+# jet of the near-field check), one OpenFOAM process at nice 19, resumable (a
 # rerun skips the finished cases); it rewrites data/jet-force.tsv and
 # data/cfd-*.tsv.
 cfd:
 	@sh tools/install-deps.sh cfd
 	@nice -n 19 python3 tools/cfd/sweep.py run
 	@nice -n 19 python3 tools/cfd/sweep.py --motion run
+	@nice -n 19 python3 tools/cfd/sweep.py --nozzle run
 
-# The axisymmetric verification cases only (minutes each).
+# The axisymmetric verification cases only, and the top-hat jets of
+# tools/cfd/nozzle/ (minutes each; those on the refine-2 wedge about 25).
 cfd-verify:
 	@sh tools/install-deps.sh cfd
 	@nice -n 19 python3 tools/cfd/sweep.py run --only \
-		v-free-32-130,v-plate-32-130,v-free-40-130,v-free-25-130,v-free-32-1500,v-far-32-130
+		v-free-32-130,v-plate-32-130,v-free-40-130,v-free-25-130,v-free-32-1500,v-far-32-130,v-free-32-130-m2
+	@nice -n 19 python3 tools/cfd/sweep.py --nozzle run
 
 cfd-tables:
 	@python3 tools/cfd/sweep.py tables
 	@python3 tools/cfd/sweep.py --motion tables
+	@python3 tools/cfd/sweep.py --nozzle tables
 
 # One coarse case recomputed from nothing against its committed row (about
 # a minute); not in `make check`, whose budget OpenFOAM's install would

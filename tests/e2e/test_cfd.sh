@@ -26,6 +26,16 @@ mhash=$(sh "$ROOT/tools/cfd/hash.sh" motion)
 h=$(sed -n 's/^# case_hash: //p' "$ROOT/data/cfd-motion.tsv" | head -n 1)
 [ "$h" = "$mhash" ] || fail "data/cfd-motion.tsv was computed by case files $h, the committed ones hash to $mhash (rerun python3 tools/cfd/sweep.py --motion run)"
 [ "$(grep -vc '^#' "$ROOT/data/cfd-motion.tsv")" -gt 50 ] || fail "data/cfd-motion.tsv has too few rows"
+# The top-hat exit's table carries the hash of tools/cfd/case/ and
+# tools/cfd/nozzle/, and the checks were made from it.
+nhash=$(sh "$ROOT/tools/cfd/hash.sh" nozzle)
+[ "$nhash" != "$hash" ] && [ "$nhash" != "$mhash" ] || fail "hash.sh nozzle printed another family's hash"
+h=$(sed -n 's/^# case_hash: //p' "$ROOT/data/cfd-nozzle.tsv" | head -n 1)
+[ "$h" = "$nhash" ] || fail "data/cfd-nozzle.tsv was computed by case files $h, the committed ones hash to $nhash (rerun python3 tools/cfd/sweep.py --nozzle run)"
+h=$(sed -n 's/^# nozzle_hash: //p' "$ROOT/data/cfd-checks.tsv" | head -n 1)
+[ "$h" = "$nhash" ] || fail "data/cfd-checks.tsv was made from a top-hat table of case files $h, not $nhash (rerun python3 tools/cfd/verify.py)"
+[ "$(grep -c 'top-hat exit: centreline' "$ROOT/data/cfd-checks.tsv")" -ge 10 ] || fail "data/cfd-checks.tsv checks fewer than two top-hat jets at x/D 2-10"
+sh "$ROOT/tools/cfd/hash.sh" nosuch > /dev/null 2>&1 && fail "hash.sh accepted a family that does not exist"
 end
 
 begin cfd/hash-sees-a-change
@@ -40,6 +50,10 @@ printf '#\n' >> "$T/tools/cfd/motion/lean.py"
 m1=$(sh "$T/tools/cfd/hash.sh" motion)
 [ "$m1" != "$m0" ] || fail "editing motion/lean.py left the motion hash at $m1"
 [ "$(sh "$T/tools/cfd/hash.sh")" = "$h0" ] || fail "editing motion/lean.py changed the steady sweep's hash"
+n0=$(sh "$T/tools/cfd/hash.sh" nozzle)
+printf '#\n' >> "$T/tools/cfd/nozzle/run.py"
+[ "$(sh "$T/tools/cfd/hash.sh" nozzle)" != "$n0" ] || fail "editing nozzle/run.py left the nozzle hash"
+[ "$(sh "$T/tools/cfd/hash.sh")" = "$h0" ] || fail "editing nozzle/run.py changed the steady sweep's hash"
 printf '#\n' >> "$T/tools/cfd/case/foam.py"
 h1=$(sh "$T/tools/cfd/hash.sh")
 [ "$h1" != "$h0" ] || fail "editing case/foam.py left the hash at $h1"
@@ -74,4 +88,14 @@ awk -F '\t' -v rc=0.019 '
 		if (rows == 0) bad = bad " no rows;"
 		if (bad != "") { print bad; exit 1 }
 	}' "$table" > "$T/awk" 2>&1 || fail "$(cat "$T/awk")"
+end
+
+begin cfd/docs-table-is-the-checks
+# docs/cfd.md's table of the verification checks is data/cfd-checks.tsv's,
+# row for row (tools/cfd/verify.py --markdown prints it).
+/usr/bin/python3 "$ROOT/tools/cfd/verify.py" --markdown > "$T/want.md" || fail "verify.py --markdown failed"
+awk '/^\| check \| case \| computed \| reference \| verdict \|$/ { on = 1 } on && !/^\|/ { exit } on' \
+	"$ROOT/docs/cfd.md" > "$T/have.md"
+[ "$(wc -l < "$T/want.md")" -gt 40 ] || fail "verify.py --markdown printed $(wc -l < "$T/want.md") lines"
+diff "$T/want.md" "$T/have.md" > "$T/diff" || fail "docs/cfd.md's checks table is not data/cfd-checks.tsv's (python3 tools/cfd/verify.py --markdown): $(head -c 600 "$T/diff")"
 end

@@ -6,7 +6,10 @@
 
 With --motion before the command, the same for tools/cfd/motion/cases.tsv
 (the leaning cone and the transient case; results in build/cfd/results-motion,
-the table data/cfd-motion.tsv).
+the table data/cfd-motion.tsv); with --nozzle, for tools/cfd/nozzle/cases.tsv
+(the free jet from a top-hat exit, the reference experiment's own; results in
+build/cfd/results-nozzle, the table data/cfd-nozzle.tsv, which
+tools/cfd/verify.py sets beside the published centreline).
 
 Each case runs alone (one OpenFOAM process) in build/cfd/run/NAME and, when
 it finishes, writes build/cfd/results/NAME.tsv stamped with the hash of the
@@ -23,17 +26,20 @@ sys.dont_write_bytecode = True
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 BUILD = os.environ.get("CFD_BUILD", os.path.join(ROOT, "build", "cfd"))
-MOTION = "--motion" in sys.argv[1:]
-RESULTS = os.path.join(BUILD, "results-motion" if MOTION else "results")
+# the family of cases: the steady sweep (None), or one built on its case
+# files, with its own directory beside tools/cfd/case/
+FAMILY = next((f for f in ("motion", "nozzle") if "--" + f in sys.argv[1:]), None)
+MOTION = FAMILY == "motion"
+RESULTS = os.path.join(BUILD, "results-" + FAMILY if FAMILY else "results")
 RUN = os.path.join(BUILD, "run")
 DATA = os.path.join(ROOT, "data")
 RIM = 0.019
 # the directories whose files the hash covers, copied for a run
-SOURCES = ("case", "motion") if MOTION else ("case",)
+SOURCES = ("case", FAMILY) if FAMILY else ("case",)
 
 
 def case_hash():
-    return subprocess.run(["sh", os.path.join(HERE, "hash.sh")] + (["motion"] if MOTION else []),
+    return subprocess.run(["sh", os.path.join(HERE, "hash.sh")] + ([FAMILY] if FAMILY else []),
                           check=True, capture_output=True, text=True).stdout.strip()
 
 
@@ -49,7 +55,7 @@ def versions():
 def cases():
     out = []
     cols = None
-    for line in open(os.path.join(HERE, "motion", "cases.tsv") if MOTION else os.path.join(HERE, "cases.tsv")):
+    for line in open(os.path.join(HERE, FAMILY or "", "cases.tsv")):
         line = line.rstrip("\n")
         if not line or line.startswith("#"):
             continue
@@ -117,7 +123,7 @@ def run(only=None):
     import shutil
     snap = os.path.join(BUILD, "case-" + h)
     if not os.path.isdir(snap):
-        if MOTION:
+        if FAMILY:
             os.makedirs(snap + ".tmp", exist_ok=True)
             for d in SOURCES:
                 shutil.copytree(os.path.join(HERE, d), os.path.join(snap + ".tmp", d),
@@ -157,6 +163,8 @@ def run(only=None):
         if MOTION:
             args += [c["lean_x_deg"], c["lean_y_deg"], c["domain"], c["duration_s"]]
             runner = os.path.join(snap, "motion", "run.py")
+        elif FAMILY:
+            runner = os.path.join(snap, FAMILY, "run.py")
         p = subprocess.run([sys.executable, runner] + args, capture_output=True, text=True)
         if p.returncode != 0:
             print(f"cfd: {c['name']} failed: {p.stderr.strip()}", flush=True)
@@ -184,6 +192,8 @@ def fmt(v, digits=5):
 def tables():
     if MOTION:
         return motion_tables()
+    if FAMILY == "nozzle":
+        return nozzle_tables()
     h = case_hash()
     ofv, gmv = versions()
     os.makedirs(DATA, exist_ok=True)
@@ -295,6 +305,31 @@ case\tkind\tdrill\tpressure_pa\trho_over_rc\trefine\tlean_x_deg\tlean_y_deg\tdom
     atomic_write(os.path.join(DATA, "cfd-motion.tsv"), txt)
 
 
+def nozzle_tables():
+    """data/cfd-nozzle.tsv: one row per finished case and quantity, in the
+    columns of data/cfd-verify.tsv; then tools/cfd/verify.py."""
+    h = case_hash()
+    if not any(done(c["name"], h) for c in cases()):
+        print(f"cfd: no result in {RESULTS} carries the hash {h}: data/ kept", file=sys.stderr)
+        return
+    ofv, _ = versions()
+    txt = (f"# table: the free jet from a top-hat exit (docs/cfd.md), axisymmetric on a 5 deg wedge\n"
+           f"# case_hash: {h}\n# case_files: tools/cfd/case/ and tools/cfd/nozzle/ (tools/cfd/hash.sh nozzle prints the hash)\n"
+           f"# openfoam: {ofv}\n"
+           f"# rerun: python3 tools/cfd/sweep.py --nozzle run [--only NAME]\n"
+           "case\tkind\tdrill\tpressure_pa\tquantity\tvalue\n")
+    for c in cases():
+        r = read_result(c["name"])
+        if r is None or r.get("#case_hash") != h:
+            continue
+        for k, v in r.items():
+            if not k.startswith("#"):
+                txt += f"{c['name']}\t{c['kind']}\t{c['drill']}\t{c['pressure_pa']}\t{k}\t{fmt(v)}\n"
+    os.makedirs(DATA, exist_ok=True)
+    atomic_write(os.path.join(DATA, "cfd-nozzle.tsv"), txt)
+    subprocess.run([sys.executable, os.path.join(HERE, "verify.py")], check=True, stdout=subprocess.DEVNULL)
+
+
 def status():
     h = case_hash()
     for c in cases():
@@ -304,7 +339,7 @@ def status():
 
 
 def main(argv):
-    argv = [a for a in argv if a != "--motion"]
+    argv = [a for a in argv if a not in ("--motion", "--nozzle")]
     cmd = argv[0] if argv else "run"
     only = None
     if "--only" in argv:
@@ -316,7 +351,7 @@ def main(argv):
     elif cmd == "status":
         status()
     else:
-        sys.exit("usage: sweep.py [--motion] [run [--only NAME,...]|tables|status]")
+        sys.exit("usage: sweep.py [--motion|--nozzle] [run [--only NAME,...]|tables|status]")
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 """The verification checks of docs/cfd.md: each computed number of
 data/cfd-verify.tsv set beside its published value, written to
-data/cfd-checks.tsv (python3 tools/cfd/verify.py; `make cfd-tables` runs it).
+data/cfd-checks.tsv (python3 tools/cfd/verify.py; `make cfd-tables` runs it);
+`python3 tools/cfd/verify.py --markdown` prints them as docs/cfd.md's table.
 
 The references, and where each comes from (docs/cfd.md cites them in full):
 - Cd of a thick-edged hole at high Reynolds number against its L/D:
@@ -16,6 +17,9 @@ The references, and where each comes from (docs/cfd.md cites them in full):
   0.52 at x/D 2, 4, 6, 8, 10; at Re 20 100 0.98, 0.98, 0.85, 0.70, 0.60.
   The nearest published data found to a short drilled hole at Re 2400-3700
   (130 Pa) and 9700 (1500 Pa), not the same exit: within 15 % is asked.
+  The same figure against the jet computed from the reference's own exit,
+  a top-hat at Re 4050 and 20 100 (data/cfd-nozzle.tsv, tools/cfd/nozzle/):
+  that check tests the closure and the mesh, the other adds the exit.
 - the impinging plate: its force equals the momentum flux through the
   plane just above the sheet (the control volume's balance), and the free
   jet's momentum flux near the hole.
@@ -141,8 +145,30 @@ def main():
             ps = vals[(c, "p_stag_over_dP")][3]
             row("stagnation pressure on the plate over dP", c, ps, "-", "the jet's core reaches the plate at H/D 2",
                 "-", 0.0)
-    out = (f"# table: the verification checks (docs/cfd.md), from data/cfd-verify.tsv by tools/cfd/verify.py\n"
-           f"# case_hash: {h}\n"
+    # the top-hat exit of the reference experiment (tools/cfd/nozzle/)
+    nh = "-"
+    npath = os.path.join(ROOT, "data", "cfd-nozzle.tsv")
+    if os.path.exists(npath):
+        nv = {}
+        for line in open(npath):
+            if line.startswith("# case_hash: "):
+                nh = line.split(": ", 1)[1].strip()
+            if line.startswith("#") or line.startswith("case\t"):
+                continue
+            name, kind, drill, p, q, v = line.rstrip("\n").split("\t")
+            nv[(name, q)] = float(v)
+        for c in sorted({k[0] for k in nv}):
+            re_ = nv[(c, "Re_ideal")]
+            ref_re = min(NEAR, key=lambda r: abs(math.log(r / re_)))
+            for x in (2, 4, 6, 8, 10):
+                k = (c, f"Uc_over_U0_x{x}")
+                if k in nv:
+                    ref = NEAR[ref_re][x]
+                    row(f"top-hat exit: centreline U_c/U_0 at x/D {x}, relative to the reference", c, nv[k],
+                        f"{ref:.2f}", f"Mi, Xu and Zhou 2013 fig. 5(a), Re {ref_re}, smooth contraction; "
+                        f"computed at Re {re_:.0f} from its top-hat exit", 0.15, nv[k] / ref - 1)
+    out = (f"# table: the verification checks (docs/cfd.md), from data/cfd-verify.tsv and data/cfd-nozzle.tsv by tools/cfd/verify.py\n"
+           f"# case_hash: {h}\n# nozzle_hash: {nh}\n"
            "check\tcase\tcomputed\treference\tdifference\tlimit\twithin\tsource\n" + "".join(rows))
     tmp = os.path.join(ROOT, "data", "cfd-checks.tsv.tmp")
     open(tmp, "w").write(out)
@@ -150,5 +176,24 @@ def main():
     sys.stdout.write(out)
 
 
+def markdown():
+    """docs/cfd.md's table of the checks, from data/cfd-checks.tsv."""
+    out = "| check | case | computed | reference | verdict |\n|---|---|---|---|---|\n"
+    for line in open(os.path.join(ROOT, "data", "cfd-checks.tsv")):
+        if line.startswith("#") or line.startswith("check\t"):
+            continue
+        check, case, computed, reference, diff, limit, ok, _ = line.rstrip("\n").split("\t")
+        if limit == "-":
+            verdict = "computed only" if reference == "-" else f"reported ({diff})"
+        else:
+            rel = "relative " if "relative to the reference" in check else ""
+            verdict = f"{'within' if ok == 'yes' else 'outside'} {limit} ({rel}{diff})"
+        out += f"| {check} | `{case}` | {computed} | {reference} | {verdict} |\n"
+    return out
+
+
 if __name__ == "__main__":
-    main()
+    if sys.argv[1:] == ["--markdown"]:
+        sys.stdout.write(markdown())
+    else:
+        main()
