@@ -12,7 +12,11 @@
 # default algorithm at a budget of 3 drills and of 1 show what fewer tool
 # changes cost in J.
 # Prints a Markdown table; the runs are kept in OUTDIR, and REUSE=1
-# tabulates the runs kept there again without running anything.
+# tabulates the runs kept there again without running anything.  RESUME=1
+# keeps OUTDIR and runs only the jobs whose result is not there yet (an
+# interrupted benchmark goes on where it stopped; each result is written
+# whole when its run ends), and refuses a plenum other than the one that
+# made the kept runs.
 set -eu
 plenum=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -28,12 +32,19 @@ ALGS=${ALGS:-"isres crs2-lm esch mlsl-lds sbplx cobyla bobyqa random esch@3 esch
 DESIGNS=${DESIGNS:-"default default-regulated"}
 eval_opts="--releases $RELEASES --duration $DURATION --threads 1 --quiet"
 
-start=$(date +%s)
 if [ "${REUSE:-0}" != 1 ]; then
-rm -rf "$OUTDIR"
-mkdir -p "$OUTDIR"
-# A private copy, so that a rebuild during the half hour changes nothing.
-cp "$plenum" "$OUTDIR/plenum"
+if [ "${RESUME:-0}" = 1 ] && [ -x "$OUTDIR/plenum" ]; then
+	# the kept runs and the new ones must come from one build
+	cmp -s "$plenum" "$OUTDIR/plenum" || {
+		echo "optimise.sh: $plenum is not the plenum that made the runs kept in $OUTDIR; run without RESUME=1 to start again" >&2
+		exit 1
+	}
+else
+	rm -rf "$OUTDIR"
+	mkdir -p "$OUTDIR"
+	# A private copy, so that a rebuild during the hour changes nothing.
+	cp "$plenum" "$OUTDIR/plenum"
+fi
 plenum=$(cd "$OUTDIR" && pwd)/plenum
 echo "plenum optimise benchmark: $EVALS evaluations, $RELEASES releases x $DURATION, seeds 1-$SEEDS," >&2
 echo "$RANDOM_LAYOUTS random layouts per design, $JOBS runs at a time" >&2
@@ -63,18 +74,26 @@ xargs -P "$JOBS" -L 1 sh -c '
 	kind=$0 d=$1
 	if [ "$kind" = opt ]; then
 		a=$2 s=$3 alg=$2 budget=""
+		[ -s "$OUTDIR/$d.$a.$s.xml" ] && exit 0
+		t0=$(date +%s)
 		case $a in *@*) alg=${a%@*} budget="--max-drills ${a#*@}" ;; esac
 		"$plenum" optimise "designs/$d.xml" --algorithm "$alg" $budget --evals "$EVALS" --seed "$s" \
 			$eval_opts --log "$OUTDIR/$d.$a.$s.tsv" -o "$OUTDIR/$d.$a.$s.xml" > /dev/null
+		echo $(($(date +%s) - t0)) > "$OUTDIR/$d.$a.$s.sec"
 	else
 		i=$2
+		[ -s "$OUTDIR/$d.rnd$i.xml" ] && exit 0
+		t0=$(date +%s)
 		"$plenum" random --base "designs/$d.xml" -n 20 --seed "$i" -o "$OUTDIR/$d.rnd$i.in.xml" 2> /dev/null
 		"$plenum" optimise "$OUTDIR/$d.rnd$i.in.xml" --algorithm random --evals 1 $eval_opts \
 			-o "$OUTDIR/$d.rnd$i.xml" > /dev/null
 		rm -f "$OUTDIR/$d.rnd$i.in.xml"
+		echo $(($(date +%s) - t0)) > "$OUTDIR/$d.rnd$i.sec"
 	fi
 ' < "$jobs"
-echo "$(($(date +%s) - start))" > "$OUTDIR/seconds"
+# the runs' own wall times, added up (so that a benchmark run in pieces
+# counts each run once)
+cat "$OUTDIR"/*.sec | awk '{ t += $1 } END { print t + 0 }' > "$OUTDIR/seconds"
 fi
 
 # provenance FILE ATTR: an attribute of the provenance element.
@@ -132,5 +151,5 @@ for d in $DESIGNS; do
 	printf '\nBest of %s `plenum random` layouts (the one with the highest J on the search'"'"'s release set): held-out J %.4f (J %.4f on the search'"'"'s set); the highest held-out J of any of them %.4f. Random search'"'"'s median J on the search'"'"'s set, the target of the last column: %.4f.\n\n' \
 		"$RANDOM_LAYOUTS" "$(echo "$best" | cut -d' ' -f2)" "$(echo "$best" | cut -d' ' -f1)" "$maxheld" "$target" >> "$table"
 done
-echo "Budget $EVALS evaluations of $RELEASES releases x $DURATION, seeds 1-$SEEDS, one thread per run; the runs took $(cat "$OUTDIR/seconds" 2>/dev/null || echo '?') s, $JOBS at a time." >> "$table"
+echo "Budget $EVALS evaluations of $RELEASES releases x $DURATION, seeds 1-$SEEDS, one thread per run; the runs took $(cat "$OUTDIR/seconds" 2>/dev/null || echo '?') s, added up over the runs." >> "$table"
 cat "$table"
