@@ -58,6 +58,7 @@ printf '#\n' >> "$T/tools/cfd/case/foam.py"
 h1=$(sh "$T/tools/cfd/hash.sh")
 [ "$h1" != "$h0" ] || fail "editing case/foam.py left the hash at $h1"
 [ "$(sh "$T/tools/cfd/hash.sh" motion)" != "$m1" ] || fail "editing case/foam.py left the motion hash"
+[ "$(sh "$T/tools/cfd/hash.sh" nozzle)" != "$n0" ] || fail "editing case/foam.py left the nozzle hash"
 end
 
 begin cfd/force-table-well-formed
@@ -88,6 +89,23 @@ awk -F '\t' -v rc=0.019 '
 		if (rows == 0) bad = bad " no rows;"
 		if (bad != "") { print bad; exit 1 }
 	}' "$table" > "$T/awk" 2>&1 || fail "$(cat "$T/awk")"
+end
+
+begin cfd/checks-are-the-results
+# data/cfd-checks.tsv is what tools/cfd/verify.py makes of the committed
+# results (data/cfd-verify.tsv and data/cfd-nozzle.tsv) now: a copy of
+# tools/cfd and data/ remade gives the committed file byte for byte.
+mkdir -p "$T/re/tools"
+cp -R "$ROOT/tools/cfd" "$T/re/tools/cfd"
+cp -R "$ROOT/data" "$T/re/data"
+/usr/bin/python3 "$T/re/tools/cfd/verify.py" > /dev/null || fail "verify.py failed on a copy"
+cmp -s "$T/re/data/cfd-checks.tsv" "$ROOT/data/cfd-checks.tsv" ||
+	fail "data/cfd-checks.tsv is not what verify.py makes of the committed results (rerun python3 tools/cfd/verify.py)"
+# and it would see a changed result
+sed 's/^\(n-32-re4050\tfree\t32\t260.38\tUc_over_U0_x8\t\)[0-9.]*/\10.7/' "$ROOT/data/cfd-nozzle.tsv" > "$T/re/data/cfd-nozzle.tsv"
+/usr/bin/python3 "$T/re/tools/cfd/verify.py" > /dev/null || fail "verify.py failed on an edited copy"
+grep -q 'top-hat exit: centreline U_c/U_0 at x/D 8.*n-32-re4050	0.7	0.69	+0.01449	0.15	yes' "$T/re/data/cfd-checks.tsv" ||
+	fail "verify.py did not check the edited top-hat result: $(grep 'x/D 8.*n-32-re4050' "$T/re/data/cfd-checks.tsv")"
 end
 
 begin cfd/docs-table-is-the-checks

@@ -29,6 +29,8 @@ BUILD = os.environ.get("CFD_BUILD", os.path.join(ROOT, "build", "cfd"))
 # the family of cases: the steady sweep (None), or one built on its case
 # files, with its own directory beside tools/cfd/case/
 FAMILY = next((f for f in ("motion", "nozzle") if "--" + f in sys.argv[1:]), None)
+if "--motion" in sys.argv[1:] and "--nozzle" in sys.argv[1:]:
+    sys.exit("usage: sweep.py takes one of --motion and --nozzle, not both")
 MOTION = FAMILY == "motion"
 RESULTS = os.path.join(BUILD, "results-" + FAMILY if FAMILY else "results")
 RUN = os.path.join(BUILD, "run")

@@ -52,6 +52,38 @@ def cd_reference(drill, dp):
     return ld, re, cdu, 1 / inv
 
 
+def near_field(row, c, q, ref_re, label, source):
+    """A free jet's near field: its centreline at x/D 2-10 against Mi, Xu
+    and Zhou's at Re ref_re, where its potential core ends, and its momentum
+    flux.  A jet whose momentum flux changes by more than 10 % between
+    x/D 5 and 10 has not settled (a settled free jet conserves it: every
+    other case here holds it within 3 %), and its centreline gets no
+    verdict."""
+    m5, m10 = q.get("M_over_AdP_x5"), q.get("M_over_AdP_x10")
+    settled = m5 is None or m10 is None or abs(m10 / m5 - 1) <= 0.10
+    for x in (2, 4, 6, 8, 10):
+        k = f"Uc_over_U0_x{x}"
+        if k in q:
+            ref = NEAR[ref_re][x]
+            row(f"{label}centreline U_c/U_0 at x/D {x}, relative to the reference", c, q[k], f"{ref:.2f}",
+                f"Mi, Xu and Zhou 2013 fig. 5(a), Re {ref_re}, {source}", 0.15, q[k] / ref - 1, settled)
+    # the potential core's end: the last fall of U_c through 0.95 U_0
+    # between the sampled stations (U_0 the fastest within 2 D)
+    pts = [(x, q[f"Uc_over_U0_x{x}"]) for x in (2, 3, 4, 5, 6, 8, 10, 15) if f"Uc_over_U0_x{x}" in q]
+    end = None
+    for (x0, u0), (x1, u1) in zip(pts, pts[1:]):
+        if u0 >= 0.95 > u1:
+            end = x0 + (u0 - 0.95) / (u0 - u1) * (x1 - x0)
+    if end is not None:
+        row(f"{label}potential core, x/D where U_c last falls through 0.95 U_0", c, end, "-",
+            "computed only (docs/cfd.md)", "-", 0.0)
+    for x in (1, 5, 10):
+        k = f"M_over_AdP_x{x}"
+        if k in q:
+            row(f"{label}momentum flux M/(A dP) at x/D {x}", c, q[k], "-", "its conservation along the jet",
+                "-", 0.0)
+
+
 def main():
     path = os.path.join(ROOT, "data", "cfd-verify.tsv")
     vals, h = {}, ""
@@ -64,8 +96,10 @@ def main():
         vals[(name, q)] = (kind, int(drill), float(p), float(v))
     rows = []
 
-    def row(check, case, computed, reference, source, limit, diff):
+    def row(check, case, computed, reference, source, limit, diff, settled=True):
         ok = "-" if limit == "-" else ("yes" if abs(diff) <= limit else "no")
+        if not settled:
+            ok = "unsettled"
         rows.append(f"{check}\t{case}\t{computed:.4g}\t{reference}\t{diff:+.4g}\t{limit}\t{ok}\t{source}\n")
 
     cases = sorted({k[0] for k in vals})
@@ -108,30 +142,8 @@ def main():
                 row("far jet decay constant B, x/D 30-70", c, b, "5.8", "Pope table 5.1 (Hussein et al. 1994)",
                     "-", b - 5.8)
             # the low-Re curve for the 130 Pa jets, the high-Re one for 1500 Pa
-            ref_re = 4050 if p < 500 else 20100
-            for x in (2, 4, 6, 8, 10):
-                k = (c, f"Uc_over_U0_x{x}")
-                if k in vals:
-                    u, ref = vals[k][3], NEAR[ref_re][x]
-                    row(f"centreline U_c/U_0 at x/D {x}, relative to the reference", c, u, f"{ref:.2f}",
-                        f"Mi, Xu and Zhou 2013 fig. 5(a), Re {ref_re}, smooth contraction (read to 3-5 %)",
-                        0.15, u / ref - 1)
-            # the potential core's end: the last fall of U_c through 0.95 U_0
-            # between the sampled stations (U_0 the fastest within 2 D)
-            pts = [(x, vals[(c, f"Uc_over_U0_x{x}")][3]) for x in (2, 3, 4, 5, 6, 8, 10, 15)
-                   if (c, f"Uc_over_U0_x{x}") in vals]
-            end = None
-            for (x0, u0), (x1, u1) in zip(pts, pts[1:]):
-                if u0 >= 0.95 > u1:
-                    end = x0 + (u0 - 0.95) / (u0 - u1) * (x1 - x0)
-            if end is not None:
-                row("potential core, x/D where U_c last falls through 0.95 U_0", c, end, "-",
-                    "computed only (docs/cfd.md)", "-", 0.0)
-            for x in (1, 5, 10):
-                k = (c, f"M_over_AdP_x{x}")
-                if k in vals:
-                    row(f"momentum flux M/(A dP) at x/D {x}", c, vals[k][3], "-", "its conservation along the jet",
-                        "-", 0.0)
+            near_field(row, c, {q: v[3] for (n, q), v in vals.items() if n == c},
+                       4050 if p < 500 else 20100, "", "smooth contraction (read to 3-5 %)")
         else:
             f = vals[(c, "F_plate_over_AdP")][3]
             m = vals[(c, "M_exit_plane_over_AdP")][3]
@@ -158,15 +170,10 @@ def main():
             name, kind, drill, p, q, v = line.rstrip("\n").split("\t")
             nv[(name, q)] = float(v)
         for c in sorted({k[0] for k in nv}):
-            re_ = nv[(c, "Re_ideal")]
-            ref_re = min(NEAR, key=lambda r: abs(math.log(r / re_)))
-            for x in (2, 4, 6, 8, 10):
-                k = (c, f"Uc_over_U0_x{x}")
-                if k in nv:
-                    ref = NEAR[ref_re][x]
-                    row(f"top-hat exit: centreline U_c/U_0 at x/D {x}, relative to the reference", c, nv[k],
-                        f"{ref:.2f}", f"Mi, Xu and Zhou 2013 fig. 5(a), Re {ref_re}, smooth contraction; "
-                        f"computed at Re {re_:.0f} from its top-hat exit", 0.15, nv[k] / ref - 1)
+            q = {k: v for (n, k), v in nv.items() if n == c}
+            re_ = q["Re_ideal"]
+            near_field(row, c, q, min(NEAR, key=lambda r: abs(math.log(r / re_))), "top-hat exit: ",
+                       f"smooth contraction; computed at Re {re_:.0f} from its top-hat exit")
     out = (f"# table: the verification checks (docs/cfd.md), from data/cfd-verify.tsv and data/cfd-nozzle.tsv by tools/cfd/verify.py\n"
            f"# case_hash: {h}\n# nozzle_hash: {nh}\n"
            "check\tcase\tcomputed\treference\tdifference\tlimit\twithin\tsource\n" + "".join(rows))
@@ -183,7 +190,9 @@ def markdown():
         if line.startswith("#") or line.startswith("check\t"):
             continue
         check, case, computed, reference, diff, limit, ok, _ = line.rstrip("\n").split("\t")
-        if limit == "-":
+        if ok == "unsettled":
+            verdict = "none: the jet had not settled"
+        elif limit == "-":
             verdict = "computed only" if reference == "-" else f"reported ({diff})"
         else:
             rel = "relative " if "relative to the reference" in check else ""
