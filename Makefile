@@ -216,7 +216,7 @@ cfd:
 cfd-verify:
 	@sh tools/install-deps.sh cfd
 	@nice -n 19 python3 tools/cfd/sweep.py run --only \
-		v-free-32-130,v-plate-32-130,v-free-40-130,v-free-25-130,v-free-32-1500,v-far-32-130,v-free-32-130-m2
+		v-free-32-130,v-plate-32-130,v-free-40-130,v-free-25-130,v-free-32-1500,v-far-32-130,v-free-32-130-m2,v-free-40-130-m2,v-free-25-130-m2
 	@nice -n 19 python3 tools/cfd/sweep.py --nozzle run
 
 cfd-tables:

@@ -103,6 +103,18 @@ def mesh_study():
             continue
         f = line.rstrip("\n").split("\t")
         ref[(f[0], f[1], f[2], f[4])] = (1.0, float(f[5]))
+    # each mesh's iterative unsteadiness: the standard deviation of the
+    # force over its last 100 iterations (data/cfd-runs.tsv), by cell count
+    noise = {}
+    for line in open(os.path.join(ROOT, "data", "cfd-runs.tsv")):
+        f = line.rstrip("\n").split("\t")
+        if len(f) == 6 and f[0].startswith("c") and f[5] not in ("-", "Fx_sd_last100_over_AdP"):
+            noise[f[1]] = float(f[5])
+    cells = {}
+    for line in open(os.path.join(ROOT, "data", "jet-force.tsv")):
+        if not (line.startswith("#") or line.startswith("drill")):
+            f = line.rstrip("\n").split("\t")
+            cells[(f[0], f[1], f[2], f[4], 1.0)] = f[9]
     study = {}
     for line in open(os.path.join(ROOT, "data", "cfd-mesh.tsv")):
         if line.startswith("#") or line.startswith("refine"):
@@ -110,6 +122,7 @@ def mesh_study():
         f = line.rstrip("\n").split("\t")
         key = (f[1], f[2], f[3], f[5])
         study.setdefault(key, []).append((float(f[0]), float(f[6])))
+        cells[key + (float(f[0]),)] = f[10]
     for key, pts in sorted(study.items()):
         if key in ref:
             pts.append(ref[key])
@@ -120,20 +133,36 @@ def mesh_study():
         if len(pts) >= 2:
             (r2, f2), (r3, f3) = pts[-2], pts[-1]
             print(f"  finest two differ by {100 * (f3 - f2) / f3:+.2f} %")
+            one = [v for r, v in pts if r == 1.0]
+            if one and r3 != 1.0:
+                print(f"  the table's mesh (refine 1) lies {100 * (one[0] - f3) / f3:+.2f} % from the finest")
         if len(pts) >= 3:
             (r1, f1), (r2, f2), (r3, f3) = pts[-3:]
             ratio = math.sqrt((r2 / r1) * (r3 / r2))
             if (f2 - f1) * (f3 - f2) > 0 and abs(f3 - f2) < abs(f2 - f1):
                 order = math.log(abs((f2 - f1) / (f3 - f2))) / math.log(ratio)
-                err = (f3 - f2) / (ratio ** order - 1)
-                print(f"  Richardson: observed order {order:.2f}, the finest mesh's error "
-                      f"{err:+.4f} ({100 * err / f3:+.2f} %), extrapolated {f3 + err:.4f}")
+                # an observed order above the schemes' formal one (second
+                # order at most: limitedLinearV for U, upwind for k and
+                # omega) says the finest change is below what the order
+                # can resolve; the estimate then takes the formal order
+                # (Roache's practice for the grid convergence index)
+                p = min(order, 2.0)
+                err = (f3 - f2) / (ratio ** p - 1)
+                print(f"  Richardson: observed order {order:.2f}"
+                      + (" (above the formal 2, so 2 is used)" if order > 2 else "")
+                      + f", the finest mesh's error {err:+.4f} ({100 * err / f3:+.2f} %), "
+                      f"extrapolated {f3 + err:.4f}; with the safety factor 1.25, GCI {125 * abs(err / f3):.2f} %")
             elif (f2 - f1) * (f3 - f2) > 0:
                 print(f"  Richardson: does not apply, the change grows from {f2 - f1:+.4f} to "
                       f"{f3 - f2:+.4f} as the mesh is refined (not yet in the asymptotic range)")
             else:
                 print("  Richardson: the changes alternate in sign (no monotone convergence), "
                       f"error bounded by the largest change, {max(abs(f2 - f1), abs(f3 - f2)):.4f}")
+            sd = [noise.get(cells.get(key + (r,))) for r in (r2, r3)]
+            if None not in sd and abs(f3 - f2) <= max(sd):
+                print(f"  the finest two differ by {abs(f3 - f2):.4f}, within their forces' own unsteadiness "
+                      f"over the last 100 iterations ({sd[0]:.4f} and {sd[1]:.4f}): they agree to the "
+                      "iterative noise, and no order of convergence can be observed from them")
 
 
 if __name__ == "__main__":
