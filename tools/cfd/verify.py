@@ -55,12 +55,15 @@ def cd_reference(drill, dp):
 def near_field(row, c, q, ref_re, label, source):
     """A free jet's near field: its centreline at x/D 2-10 against Mi, Xu
     and Zhou's at Re ref_re, where its potential core ends, and its momentum
-    flux.  A jet whose momentum flux changes by more than 10 % between
-    x/D 5 and 10 has not settled (a settled free jet conserves it: every
-    other case here holds it within 3 %), and its centreline gets no
-    verdict."""
+    flux.  Past x/D 5 a settled free jet conserves its momentum flux and
+    its centreline only decays; a jet whose momentum flux changes by more
+    than 10 % between x/D 5 and 10, or whose centreline rises by more than
+    1 % from one station to the next there, has not settled in its
+    iterations, and its centreline gets no verdict."""
     m5, m10 = q.get("M_over_AdP_x5"), q.get("M_over_AdP_x10")
     settled = m5 is None or m10 is None or abs(m10 / m5 - 1) <= 0.10
+    far = [q[f"Uc_over_U0_x{x}"] for x in (5, 6, 8, 10) if f"Uc_over_U0_x{x}" in q]
+    settled = settled and all(b <= a * 1.01 for a, b in zip(far, far[1:]))
     for x in (2, 4, 6, 8, 10):
         k = f"Uc_over_U0_x{x}"
         if k in q:
