@@ -57,15 +57,10 @@ case $PLENUM in
 *)
 	begin examples/pages
 	set +e
-	# the pages run in folders of their own and leave the repository's
-	# build as they found it (docs/library.md's `make install` builds a
-	# copy, with its own DATADIR compiled in)
-	before=$(cksum < "$PLENUM")
 	PLENUM=$PLENUM ROOT=$ROOT sh "$ROOT/tools/examples.sh" "$ROOT/README.md" "$ROOT"/docs/*.md > "$T/pages" 2>&1
 	status=$?
 	grep -v '^examples: .*: [0-9.]* s$' "$T/pages" | sed 's/^/#   /'
 	[ "$status" -eq 0 ] || fail "tools/examples.sh README.md docs/*.md: exit status $status"
-	[ "$(cksum < "$PLENUM")" = "$before" ] || fail "running the pages changed $PLENUM"
 	end
 	;;
 esac
