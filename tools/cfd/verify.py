@@ -87,8 +87,9 @@ def near_field(row, c, q, ref_re, label, source):
                 "-", 0.0)
 
 
-def main():
-    path = os.path.join(ROOT, "data", "cfd-verify.tsv")
+def read_results(path):
+    """A results table of data/ (cfd-verify.tsv, cfd-nozzle.tsv): its
+    case hash, and (case, quantity) -> (kind, drill, pressure, value)."""
     vals, h = {}, ""
     for line in open(path):
         if line.startswith("# case_hash: "):
@@ -97,6 +98,11 @@ def main():
             continue
         name, kind, drill, p, q, v = line.rstrip("\n").split("\t")
         vals[(name, q)] = (kind, int(drill), float(p), float(v))
+    return h, vals
+
+
+def main():
+    h, vals = read_results(os.path.join(ROOT, "data", "cfd-verify.tsv"))
     rows = []
 
     def row(check, case, computed, reference, source, limit, diff, settled=True):
@@ -164,16 +170,9 @@ def main():
     nh = "-"
     npath = os.path.join(ROOT, "data", "cfd-nozzle.tsv")
     if os.path.exists(npath):
-        nv = {}
-        for line in open(npath):
-            if line.startswith("# case_hash: "):
-                nh = line.split(": ", 1)[1].strip()
-            if line.startswith("#") or line.startswith("case\t"):
-                continue
-            name, kind, drill, p, q, v = line.rstrip("\n").split("\t")
-            nv[(name, q)] = float(v)
+        nh, nv = read_results(npath)
         for c in sorted({k[0] for k in nv}):
-            q = {k: v for (n, k), v in nv.items() if n == c}
+            q = {k: v[3] for (n, k), v in nv.items() if n == c}
             re_ = q["Re_ideal"]
             near_field(row, c, q, min(NEAR, key=lambda r: abs(math.log(r / re_))), "top-hat exit: ",
                        f"smooth contraction; computed at Re {re_:.0f} from its top-hat exit")
